@@ -1,0 +1,1 @@
+ira_add_library(mesh DEPS ira::core PRIVATE_DEPS meshoptimizer::meshoptimizer embree TinyGLTF::TinyGLTF)

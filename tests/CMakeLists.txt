@@ -1,0 +1,12 @@
+add_library(ira_test_support STATIC common/test_data.cpp)
+target_include_directories(ira_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
+target_compile_definitions(ira_test_support PRIVATE IRA_DEFAULT_DATA_DIR="${IRA_DATA_DIR}"
+                                                    IRA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+target_link_libraries(ira_test_support PUBLIC GTest::gtest_main ira::core PRIVATE ira_build_flags)
+
+add_subdirectory(core)
+add_subdirectory(image)
+add_subdirectory(mesh)
+if(IRA_BUILD_APPS)
+  # cli tests added with apps/ira
+endif()

@@ -1,0 +1,1 @@
+ira_add_test(cli DEPS ira::core)

@@ -1,0 +1,1 @@
+ira_add_test(core DEPS ira::core)

@@ -1,0 +1,1 @@
+ira_add_test(image DEPS ira::image)

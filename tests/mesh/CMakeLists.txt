@@ -1,0 +1,1 @@
+ira_add_test(mesh DEPS ira::mesh ira::image)
