@@ -6,6 +6,7 @@ add_library(ira_build_flags INTERFACE)
 target_compile_options(ira_build_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
   -Wno-missing-field-initializers
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>  # GCC 12 false positives in std::string operator+ (PR 105329)
   $<$<BOOL:${IRA_WARNINGS_AS_ERRORS}>:-Werror>)
 if(IRA_SANITIZE)
   target_compile_options(ira_build_flags INTERFACE
@@ -26,8 +27,9 @@ function(ira_add_library name)
 endfunction()
 
 # ira_add_test(<module> [DEPS ...])
-# tests/<module>/*_test.cpp (not *_data_test.cpp) -> ira_<module>_tests, label `unit;<module>`.
-# tests/<module>/*_data_test.cpp -> ira_<module>_data_tests, label `data;<module>`.
+# tests/<module>/*_test.cpp (not *_data_test.cpp) -> ira_<module>_tests, label `unit`.
+# tests/<module>/*_data_test.cpp -> ira_<module>_data_tests, label `data`.
+# Test names are prefixed "<module>/", so `ctest -R ^mesh/` runs one module.
 function(ira_add_test module)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB all CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
@@ -56,7 +58,8 @@ function(ira_add_test module)
                                             ira_build_flags)
     gtest_discover_tests(${target}
       WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
-      PROPERTIES LABELS "${kind};${module}"
+      TEST_PREFIX "${module}/"
+      PROPERTIES LABELS ${kind}
       DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()

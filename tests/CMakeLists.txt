@@ -8,5 +8,5 @@ add_subdirectory(core)
 add_subdirectory(image)
 add_subdirectory(mesh)
 if(IRA_BUILD_APPS)
-  # cli tests added with apps/ira
+  add_subdirectory(cli)
 endif()

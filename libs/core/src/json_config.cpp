@@ -36,8 +36,9 @@ Expected<JsonConfig> JsonConfig::load(const std::filesystem::path& path) {
 }
 
 Expected<JsonConfig> JsonConfig::parse(std::string_view text, std::string source) {
+  nlohmann::json value;
   try {
-    return JsonConfig(nlohmann::json::parse(text.begin(), text.end()), std::move(source));
+    value = nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is 1-based position of the failing character.
     const auto [line, column] = lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);
@@ -47,6 +48,7 @@ Expected<JsonConfig> JsonConfig::parse(std::string_view text, std::string source
     return Error::invalidInput("invalid JSON at column " + std::to_string(column) + ": " + what)
         .inFile(source).atLine(line);
   }
+  return JsonConfig(std::move(value), std::move(source));
 }
 
 std::string JsonConfig::fullKey(std::string_view key) const {

@@ -15,18 +15,21 @@ void Mesh::addFace(const std::vector<std::uint32_t>& positionIndices,
   IRA_CHECK(normalIndices.empty() || normalIndices.size() == n, "one normal index per corner");
   const std::size_t before = cornerPosition.size();
   cornerPosition.insert(cornerPosition.end(), positionIndices.begin(), positionIndices.end());
-  if (!uvIndices.empty() && cornerUv.empty()) cornerUv.assign(before, kNoIndex);
-  if (!cornerUv.empty()) {
+  const bool firstUvs = !uvIndices.empty() && cornerUv.empty();
+  if (firstUvs) cornerUv.assign(before, kNoIndex);
+  if (firstUvs || !cornerUv.empty()) {
     if (uvIndices.empty()) cornerUv.insert(cornerUv.end(), n, kNoIndex);
     else cornerUv.insert(cornerUv.end(), uvIndices.begin(), uvIndices.end());
   }
-  if (!normalIndices.empty() && cornerNormal.empty()) cornerNormal.assign(before, kNoIndex);
-  if (!cornerNormal.empty()) {
+  const bool firstNormals = !normalIndices.empty() && cornerNormal.empty();
+  if (firstNormals) cornerNormal.assign(before, kNoIndex);
+  if (firstNormals || !cornerNormal.empty()) {
     if (normalIndices.empty()) cornerNormal.insert(cornerNormal.end(), n, kNoIndex);
     else cornerNormal.insert(cornerNormal.end(), normalIndices.begin(), normalIndices.end());
   }
-  if (material != kNoIndex && faceMaterial.empty()) faceMaterial.assign(faceCount(), kNoIndex);
-  if (!faceMaterial.empty()) faceMaterial.push_back(material);
+  const bool firstMaterial = material != kNoIndex && faceMaterial.empty();
+  if (firstMaterial) faceMaterial.assign(faceCount(), kNoIndex);
+  if (firstMaterial || !faceMaterial.empty()) faceMaterial.push_back(material);
   faceStart.push_back(static_cast<std::uint32_t>(cornerPosition.size()));
 }
 

@@ -1,0 +1,21 @@
+#include "demo_steps.h"
+
+namespace ira::cli {
+
+std::filesystem::path DemoContext::asset(const std::string& relative) const {
+  for (const Asset& a : assets) {
+    if (a.relative == relative && a.present) return dataRoot / a.relative;
+  }
+  return {};
+}
+
+const std::vector<DemoStep>& demoSteps() {
+  static const std::vector<DemoStep> steps = {
+      {"01-face-mesh", "The face mesh: loading, normals, tangents, glTF export", runFaceMeshStep},
+      {"02-game-mesh", "A game-resolution mesh: simplification that keeps seams and openings", runGameMeshStep},
+      {"03-scan-maps", "Scan maps: a textured head scan in linear colour", runScanMapsStep},
+  };
+  return steps;
+}
+
+}  // namespace ira::cli

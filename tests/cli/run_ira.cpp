@@ -1,0 +1,25 @@
+#include "run_ira.h"
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+
+namespace ira::test {
+
+CommandResult runIra(const std::string& arguments, const std::string& workingDir) {
+  std::string command;
+  if (!workingDir.empty()) command += "cd '" + workingDir + "' && ";
+  command += "'" IRA_EXECUTABLE "' " + arguments + " 2>&1 </dev/null";
+  CommandResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace ira::test
