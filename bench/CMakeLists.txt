@@ -12,3 +12,10 @@ target_link_libraries(ira_bench_obj PRIVATE ira::mesh benchmark::benchmark
                                             tinyobjloader::tinyobjloader ira_build_flags)
 target_compile_definitions(ira_bench_obj PRIVATE IRA_BENCH_DATA_DIR="${IRA_DATA_DIR}")
 add_dependencies(ira_bench ira_bench_obj)
+
+# Face rig: BlendshapeRig::evaluate() ms/frame on the ICT-FaceKit head, and the kit's load time.
+#   build/release/bench/ira_bench_face_rig
+add_executable(ira_bench_face_rig face_rig_bench.cpp)
+target_link_libraries(ira_bench_face_rig PRIVATE ira::face benchmark::benchmark ira_build_flags)
+target_compile_definitions(ira_bench_face_rig PRIVATE IRA_BENCH_DATA_DIR="${IRA_DATA_DIR}")
+add_dependencies(ira_bench ira_bench_face_rig)

@@ -17,5 +17,6 @@ void addVersionCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addFaceCommand(CLI::App& app);
 
 }  // namespace ira::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   ira::cli::addVersionCommand(app);
   ira::cli::addInfoCommand(app);
   ira::cli::addConvertCommand(app);
+  ira::cli::addFaceCommand(app);
   ira::cli::addDemoCommand(app);
 
   app.parse_complete_callback([&] {

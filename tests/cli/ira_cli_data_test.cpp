@@ -28,3 +28,33 @@ TEST(IraCliData, InfoOnTheLeePerrySmithAlbedo) {
 
 }  // namespace
 }  // namespace ira
+
+namespace ira {
+namespace {
+
+TEST(IraCliData, FacePoseWritesFramesAndResumes) {
+  const auto csv = test::dataPath("performances/speech_8s.csv");
+  const auto out = test::scratchDir() / "pose";
+  const std::string args = "face pose --data '" + test::dataDir().string() + "' --performance '" + csv.string() +
+                           "' --frames 10:13 --out '" + out.string() + "'";
+  test::CommandResult r = test::runIra(args);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "frame_00010.obj"));
+  EXPECT_TRUE(std::filesystem::exists(out / "frame_00012.obj"));
+  EXPECT_FALSE(std::filesystem::exists(out / "frame_00013.obj"));
+  EXPECT_NE(r.output.find("TongueOut"), std::string::npos) << "unmapped ARKit names are reported: " << r.output;
+  test::CommandResult again = test::runIra(args);
+  ASSERT_EQ(again.exitCode, 0) << again.output;
+  EXPECT_NE(again.output.find("3 kept"), std::string::npos) << again.output;
+}
+
+TEST(IraCliData, FacePoseRejectsABadFrameRange) {
+  const auto csv = test::dataPath("performances/speech_8s.csv");
+  test::CommandResult r = test::runIra("face pose --data '" + test::dataDir().string() + "' --performance '" +
+                                       csv.string() + "' --frames 9:x --out '" + test::scratchDir().string() + "'");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("--frames"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace ira

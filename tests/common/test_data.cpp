@@ -21,6 +21,8 @@ fs::path dataPath(std::string_view relative) {
   return path;
 }
 
+fs::path sourceDir() { return IRA_SOURCE_DIR; }
+
 fs::path outputDir(std::string_view group) {
   fs::path dir = fs::path(IRA_TEST_OUTPUT_DIR) / fs::path(group);
   fs::create_directories(dir);

@@ -17,6 +17,9 @@ std::filesystem::path dataPath(std::string_view relative);
 // build/<preset>/test-output/<group>/, created on first use.
 std::filesystem::path outputDir(std::string_view group);
 
+// The source tree's root (for files committed beside the tests, e.g. tests/mesh/corpus).
+std::filesystem::path sourceDir();
+
 // A fresh empty scratch folder for one test: test-output/scratch/<suite>.<test>/.
 std::filesystem::path scratchDir();
 

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "ira/mesh/obj_io.h"
-#include "ira/mesh/mesh_difference.h"
+#include "identical_meshes.h"
 #include "test_data.h"
 
 namespace ira::mesh {
@@ -20,12 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// Every array equal, floats compared bit for bit.
-::testing::AssertionResult identical(const Mesh& a, const Mesh& b) {
-  const std::string difference = meshDifference(a, b);
-  if (difference.empty()) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << difference;
-}
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

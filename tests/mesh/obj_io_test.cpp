@@ -4,7 +4,7 @@
 // fuzzer's seed corpus: valid_*.obj must read, bad_*.obj must fail).
 
 #include "ira/mesh/obj_io.h"
-#include "ira/mesh/mesh_difference.h"
+#include "identical_meshes.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -26,12 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// Every array equal, floats compared bit for bit.
-::testing::AssertionResult identical(const Mesh& a, const Mesh& b) {
-  const std::string difference = meshDifference(a, b);
-  if (difference.empty()) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << difference;
-}
 
 Mesh parse(std::string_view text) {
   Expected<Mesh> mesh = readObjFromMemory(text, "mem.obj");
@@ -443,15 +437,8 @@ const CorpusCase kCorpus[] = {
     {"bad_uv_index_without_uvs.obj", 5, "uv index 1 out of range: 0 uvs"},
 };
 
-// Beside this file; when the compiler was given a relative path, found from the working folder up.
-fs::path corpusDir() {
-  const fs::path here = fs::path(__FILE__).parent_path() / "corpus";
-  if (here.is_absolute() || fs::exists(here)) return here;
-  for (fs::path dir = fs::current_path();; dir = dir.parent_path()) {
-    if (fs::exists(dir / here)) return dir / here;
-    if (dir == dir.parent_path()) return here;
-  }
-}
+// tests/mesh/corpus in the source tree (__FILE__ is relative under ccache's CCACHE_BASEDIR).
+fs::path corpusDir() { return test::sourceDir() / "tests" / "mesh" / "corpus"; }
 
 TEST(ObjCorpus, EveryBadFileFailsNamingFileAndLine) {
   for (const CorpusCase& c : kCorpus) {

@@ -1,0 +1,1 @@
+ira_add_test(face DEPS ira::face ira::mesh)
