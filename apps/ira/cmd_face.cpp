@@ -12,7 +12,9 @@
 #include "ira/face/arkit_mapping.h"
 #include "ira/face/blendshape_rig.h"
 #include "ira/face/ict_facekit.h"
+#include "ira/face/performance_animation.h"
 #include "ira/face/performance_csv.h"
+#include "ira/face/performance_pose.h"
 #include "ira/face/resample.h"
 #include "ira/mesh/obj_io.h"
 #include "report.h"
@@ -80,17 +82,6 @@ Status faceInfo(const FaceOptions& o) {
   return {};
 }
 
-// Head rotation from ARKit yaw, pitch, roll (radians) about the centroid of the rig's rigid
-// (skull) vertices: yaw about +y, pitch about +x, roll about +z, applied roll, pitch, yaw.
-Affine3f headTransform(float yaw, float pitch, float roll, const Vec3f& pivot) {
-  const Mat3f r = (Eigen::AngleAxisf(yaw, Vec3f::UnitY()) * Eigen::AngleAxisf(pitch, Vec3f::UnitX()) *
-                   Eigen::AngleAxisf(roll, Vec3f::UnitZ())).toRotationMatrix();
-  Affine3f t = Affine3f::Identity();
-  t.linear() = r;
-  t.translation() = pivot - r * pivot;
-  return t;
-}
-
 Status facePose(const FaceOptions& o) {
   IRA_TRY_ASSIGN(fs::path root, ictFolder(o));
   IRA_TRY_ASSIGN(face::Performance performance, face::readPerformanceCsv(o.performance));
@@ -104,9 +95,7 @@ Status facePose(const FaceOptions& o) {
   const face::BlendshapeRig rig(model);
   IRA_TRY_ASSIGN(face::MappedPerformance mapped, face::mapToRig(performance, mapping, rig.shapeNames()));
 
-  Vec3f pivot = Vec3f::Zero();
-  for (std::uint32_t v : model.rigidVertices) pivot += model.neutral.positions[v];
-  if (!model.rigidVertices.empty()) pivot /= float(model.rigidVertices.size());
+  const Vec3f pivot = face::headPivot(model);
 
   mesh::Mesh frameMesh = model.neutral;
   face::RigPose pose;
@@ -125,13 +114,7 @@ Status facePose(const FaceOptions& o) {
       progress.advance();
       continue;
     }
-    pose.expressionWeights.resize(static_cast<std::size_t>(mapped.weights.cols()));
-    for (int k = 0; k < mapped.weights.cols(); ++k) pose.expressionWeights[k] = mapped.weights(f, k);
-    pose.leftEyeYaw = performance.leftEye(f, 0);
-    pose.leftEyePitch = performance.leftEye(f, 1);
-    pose.rightEyeYaw = performance.rightEye(f, 0);
-    pose.rightEyePitch = performance.rightEye(f, 1);
-    pose.head = headTransform(performance.head(f, 0), performance.head(f, 1), performance.head(f, 2), pivot);
+    face::poseFromPerformance(performance, mapped, f, pivot, pose);
     rig.evaluate(pose, positions);
     frameMesh.positions = positions;
     IRA_TRY(mesh::writeObj(path, frameMesh));
@@ -139,7 +122,10 @@ Status facePose(const FaceOptions& o) {
     progress.advance();
   }
   progress.finish();
-  logInfo("ira face pose: {} frames written to {} ({} kept from an earlier run)", written, o.out.string(), kept);
+  const face::MorphAnimation animation = face::makePerformanceAnimation(model, performance, mapped, range.first, range.second);
+  IRA_TRY(face::writeMorphAnimationGltf(o.out / "performance.glb", animation));
+  logInfo("ira face pose: {} frames written to {} ({} kept from an earlier run), and performance.glb "
+          "(morph targets + animation)", written, o.out.string(), kept);
   return {};
 }
 
@@ -150,7 +136,7 @@ void addFaceCommand(CLI::App& app) {
   CLI::App* face = app.add_subcommand("face", "The face rig: ICT-FaceKit model and ARKit-style performances");
   face->require_subcommand(1);
   for (CLI::App* sub : {face->add_subcommand("info", "Expressions, identities, parts, landmarks of the ICT-FaceKit model"),
-                        face->add_subcommand("pose", "Pose the rig through a performance CSV; writes one OBJ per frame")}) {
+                        face->add_subcommand("pose", "Pose the rig through a performance CSV; writes one OBJ per frame and a glTF animation")}) {
     sub->add_option("--data", o.data, "Shared data folder (holds ict-facekit/)");
     sub->add_option("--ict", o.ict, "The ict-facekit folder itself");
   }

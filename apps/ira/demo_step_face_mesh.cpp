@@ -3,6 +3,7 @@
 #include "demo_format.h"
 #include "demo_steps.h"
 #include "ira/core/timer.h"
+#include "ira/face/synthetic_subject.h"
 #include "ira/image/image_io.h"
 #include "ira/mesh/gltf_io.h"
 #include "ira/mesh/mesh_difference.h"
@@ -10,36 +11,36 @@
 #include "ira/mesh/obj_io.h"
 #include "ira/mesh/tangents.h"
 #include "preview_render.h"
-#include "synthetic_head.h"
 
 namespace ira::cli {
 
 Status runFaceMeshStep(const DemoContext& context, DemoStepRecord& record) {
   const std::filesystem::path source = context.asset("ict-facekit/FaceXModel/generic_neutral_mesh.obj");
-  mesh::Mesh face;
+  mesh::Mesh faceMesh;
   Timer timer;
   if (!source.empty()) {
-    IRA_TRY_ASSIGN(face, mesh::readObj(source));
+    IRA_TRY_ASSIGN(faceMesh, mesh::readObj(source));
     record.summary = "Read the ICT-FaceKit neutral head (" + source.filename().string() +
                      ") with Ira's OBJ reader, computed angle-weighted vertex normals and glTF-convention "
                      "tangents, wrote it as OBJ and glTF 2.0, and re-read the OBJ to check the round trip.";
   } else {
-    face = makeSyntheticHead();
-    record.summary = "No ICT-FaceKit data: used the built-in synthetic head. Computed normals and tangents, "
-                     "wrote OBJ and glTF 2.0, and re-read the OBJ to check the round trip.";
+    faceMesh = face::makeSyntheticSubject().neutral;
+    record.summary = "No ICT-FaceKit data: used the built-in procedural head (modelled in code: cranium, brow, "
+                     "eye sockets with eyeballs, nose, lips, chin, ears). Computed normals and tangents, wrote OBJ "
+                     "and glTF 2.0, and re-read the OBJ to check the round trip.";
   }
   const double loadSeconds = timer.seconds();
 
   timer.restart();
-  const std::vector<Vec3f> normals = mesh::vertexNormals(face);
-  const std::vector<Vec4f> tangents = mesh::cornerTangents(face);
+  const std::vector<Vec3f> normals = mesh::vertexNormals(faceMesh);
+  const std::vector<Vec4f> tangents = mesh::cornerTangents(faceMesh);
   const double normalSeconds = timer.seconds();
 
   const std::string dir = record.id + "/";
-  IRA_TRY(mesh::writeObj(context.out / (dir + "neutral.obj"), face));
-  IRA_TRY(mesh::writeGltf(context.out / (dir + "neutral.glb"), face));
+  IRA_TRY(mesh::writeObj(context.out / (dir + "neutral.obj"), faceMesh));
+  IRA_TRY(mesh::writeGltf(context.out / (dir + "neutral.glb"), faceMesh));
   IRA_TRY_ASSIGN(mesh::Mesh reread, mesh::readObj(context.out / (dir + "neutral.obj")));
-  if (const std::string difference = mesh::meshDifference(reread, face); !difference.empty()) {
+  if (const std::string difference = mesh::meshDifference(reread, faceMesh); !difference.empty()) {
     return Error::internal("OBJ round trip changed the mesh: " + difference).inFile(context.out / (dir + "neutral.obj"));
   }
 
@@ -54,18 +55,18 @@ Status runFaceMeshStep(const DemoContext& context, DemoStepRecord& record) {
     PreviewOptions options;
     options.width = options.height = context.previewSize();
     options.yawDegrees = view.yaw;
-    const image::Image preview = renderPreview(face, normals, options);
+    const image::Image preview = renderPreview(faceMesh, normals, options);
     const std::string file = dir + "preview_" + view.name + ".png";
     IRA_TRY(image::saveImage(context.out / file, preview));
     record.images.emplace_back(file, view.caption);
   }
 
-  const AlignedBox3f box = face.bounds();
+  const AlignedBox3f box = faceMesh.bounds();
   record.numbers = {
-      {"vertices", withThousands(face.vertexCount())},
-      {"UVs", withThousands(face.uvs.size())},
-      {"quads / triangles", withThousands(face.countFacesOfSize(4)) + " / " + withThousands(face.countFacesOfSize(3))},
-      {"materials", std::to_string(face.materials.size())},
+      {"vertices", withThousands(faceMesh.vertexCount())},
+      {"UVs", withThousands(faceMesh.uvs.size())},
+      {"quads / triangles", withThousands(faceMesh.countFacesOfSize(4)) + " / " + withThousands(faceMesh.countFacesOfSize(3))},
+      {"materials", std::to_string(faceMesh.materials.size())},
       {"size", fixed(box.sizes().x(), 1) + " x " + fixed(box.sizes().y(), 1) + " x " + fixed(box.sizes().z(), 1) + " cm"},
       {"OBJ read", fixed(loadSeconds * 1e3, 1, "ms")},
       {"normals + tangents", fixed(normalSeconds * 1e3, 1, "ms") + " (" + withThousands(tangents.size()) + " corner tangents)"},

@@ -14,6 +14,7 @@ const std::vector<DemoStep>& demoSteps() {
       {"01-face-mesh", "The face mesh: loading, normals, tangents, glTF export", runFaceMeshStep},
       {"02-game-mesh", "A game-resolution mesh: simplification that keeps seams and openings", runGameMeshStep},
       {"03-scan-maps", "Scan maps: a textured head scan in linear colour", runScanMapsStep},
+      {"04-face-rig", "The face rig driven by an ARKit performance", runFaceRigStep},
   };
   return steps;
 }

@@ -34,5 +34,6 @@ const std::vector<DemoStep>& demoSteps();
 Status runFaceMeshStep(const DemoContext& context, DemoStepRecord& record);
 Status runGameMeshStep(const DemoContext& context, DemoStepRecord& record);
 Status runScanMapsStep(const DemoContext& context, DemoStepRecord& record);
+Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record);
 
 }  // namespace ira::cli

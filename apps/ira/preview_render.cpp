@@ -21,6 +21,7 @@ image::Image renderPreview(const mesh::Mesh& m, const std::vector<Vec3f>& vertex
   IRA_CHECK(vertexNormals.size() == m.vertexCount(), "one normal per position");
   IRA_CHECK(o.albedo == nullptr || (o.albedo->channels() >= 3 && o.albedo->channels() <= 4),
             "albedo texture must be RGB or RGBA");
+  IRA_CHECK(o.vertexColors == nullptr || o.vertexColors->size() == m.vertexCount(), "one colour per position");
   image::Image out(o.width, o.height, 3, o.background);
   if (m.vertexCount() == 0) return out;
 
@@ -76,6 +77,10 @@ image::Image renderPreview(const mesh::Mesh& m, const std::vector<Vec3f>& vertex
                                      w2 * vertexNormals[m.cornerPosition[c[2]]]);
           if (normal.squaredNorm() > 0) normal.normalize();
           Vec3f color = o.baseColor;
+          if (o.vertexColors != nullptr) {
+            color = w0 * (*o.vertexColors)[m.cornerPosition[c[0]]] + w1 * (*o.vertexColors)[m.cornerPosition[c[1]]] +
+                    w2 * (*o.vertexColors)[m.cornerPosition[c[2]]];
+          }
           if (o.albedo != nullptr && m.hasUvs() && m.cornerUv[c[0]] != mesh::kNoIndex &&
               m.cornerUv[c[1]] != mesh::kNoIndex && m.cornerUv[c[2]] != mesh::kNoIndex) {
             const Vec2f uv = w0 * m.uvs[m.cornerUv[c[0]]] + w1 * m.uvs[m.cornerUv[c[1]]] +

@@ -15,6 +15,7 @@ struct PreviewOptions {
   int height = 512;
   float yawDegrees = 0.0f;   // rotation about +y before viewing down -z (0 = front, 90 = left side)
   const image::Image* albedo = nullptr;  // linear RGB(A) texture, sampled bilinearly; v up
+  const std::vector<Vec3f>* vertexColors = nullptr;  // #V linear RGB, used when there is no albedo
   Vec3f baseColor{0.75f, 0.62f, 0.55f};  // used without a texture
   float background = 0.08f;
 };

@@ -42,6 +42,7 @@ TEST(IraCliData, FacePoseWritesFramesAndResumes) {
   EXPECT_TRUE(std::filesystem::exists(out / "frame_00010.obj"));
   EXPECT_TRUE(std::filesystem::exists(out / "frame_00012.obj"));
   EXPECT_FALSE(std::filesystem::exists(out / "frame_00013.obj"));
+  EXPECT_TRUE(std::filesystem::exists(out / "performance.glb"));
   EXPECT_NE(r.output.find("TongueOut"), std::string::npos) << "unmapped ARKit names are reported: " << r.output;
   test::CommandResult again = test::runIra(args);
   ASSERT_EQ(again.exitCode, 0) << again.output;

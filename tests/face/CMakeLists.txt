@@ -1,1 +1,1 @@
-ira_add_test(face DEPS ira::face ira::mesh)
+ira_add_test(face DEPS ira::face ira::mesh ira::image)
