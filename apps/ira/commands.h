@@ -18,5 +18,6 @@ void addInfoCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addFaceCommand(CLI::App& app);
+void addSynthCommand(CLI::App& app);
 
 }  // namespace ira::cli

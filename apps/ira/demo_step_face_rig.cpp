@@ -9,14 +9,13 @@
 #include "ira/face/arkit_mapping.h"
 #include "ira/face/blendshape_rig.h"
 #include "ira/face/face_regions.h"
-#include "ira/face/ict_facekit.h"
 #include "ira/face/performance_animation.h"
 #include "ira/face/performance_csv.h"
 #include "ira/face/performance_pose.h"
-#include "ira/face/synthetic_subject.h"
 #include "ira/image/image_io.h"
 #include "ira/mesh/normals.h"
 #include "preview_render.h"
+#include "subject.h"
 
 namespace ira::cli {
 namespace {
@@ -59,12 +58,8 @@ Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record) {
   const std::filesystem::path ict = context.asset("ict-facekit/FaceXModel/generic_neutral_mesh.obj");
   const std::filesystem::path csv = context.asset("performances/speech_8s.csv");
   Timer timer;
-  face::FaceModel model;
-  if (!ict.empty()) {
-    IRA_TRY_ASSIGN(model, face::loadIctFaceKit(ict.parent_path().parent_path()));
-  } else {
-    model = face::makeSyntheticSubject();
-  }
+  IRA_TRY_ASSIGN(const Subject subject, loadSubject(ict.empty() ? std::filesystem::path() : ict.parent_path().parent_path()));
+  const face::FaceModel& model = subject.model;
   const double loadSeconds = timer.seconds();
   face::Performance performance;
   if (!csv.empty()) {
@@ -115,11 +110,8 @@ Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record) {
   record.numbers.emplace_back("glTF export", fixed(timer.seconds(), 2, "s"));
 
   // The twelve facial regions of the performance-capture paper (notes 547-566) on the neutral.
-  if (const face::GeometryPart* facePart = model.part("Face"); facePart != nullptr && model.landmarks68.size() == 68) {
-    timer.restart();
-    const face::FaceRegions regions = face::computeFaceRegions(model.neutral, model.landmarks68, *facePart);
-    const double regionSeconds = timer.seconds();
-    const std::vector<Vec3f> colors = face::regionColors(regions);
+  {
+    const std::vector<Vec3f> colors = face::regionColors(subject.regions);
     const std::vector<Vec3f> normals = mesh::vertexNormals(model.neutral);
     for (float yaw : {0.0f, 50.0f}) {
       PreviewOptions options;
@@ -130,7 +122,6 @@ Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record) {
       IRA_TRY(image::saveImage(context.out / file, renderPreview(model.neutral, normals, options)));
       record.images.emplace_back(file, "The twelve facial regions (soft masks, blended colours), yaw " + std::to_string(int(yaw)));
     }
-    record.numbers.emplace_back("regions", fixed(regionSeconds * 1e3, 1, "ms"));
   }
   std::string unmapped;
   for (const std::string& name : mapped.unmappedShapes) unmapped += (unmapped.empty() ? "" : ", ") + name;
@@ -143,7 +134,7 @@ Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record) {
       {"rig vertices", withThousands(rig.vertexCount())},
       {"expressions / identities", std::to_string(rig.expressionCount()) + " / " + std::to_string(rig.identityCount())},
       {"frames", std::to_string(frames) + " at " + fixed(performance.fps, 0, "fps")},
-      {"model load", fixed(loadSeconds, 2, "s")},
+      {"model load + regions", fixed(loadSeconds, 2, "s")},
       {"posing", fixed(poseSeconds * 1e3 / std::max(1, frames), 3, "ms/frame")},
       {"ARKit names without a rig shape", unmapped.empty() ? "none" : unmapped},
   });

@@ -4,13 +4,14 @@
 #include "demo_format.h"
 #include "demo_steps.h"
 #include "ira/core/timer.h"
+#include "ira/face/skin_maps.h"
+#include "ira/face/synthetic_subject.h"
 #include "ira/image/image_io.h"
 #include "ira/image/pyramid.h"
 #include "ira/image/resize.h"
 #include "ira/mesh/normals.h"
 #include "ira/mesh/obj_io.h"
 #include "preview_render.h"
-#include "synthetic_head.h"
 
 namespace ira::cli {
 namespace {
@@ -78,9 +79,12 @@ Status runScanMapsStep(const DemoContext& context, DemoStepRecord& record) {
       record.files.emplace_back(dir + map.name + ".exr", std::string(map.name) + ", linear float EXR");
     }
   } else {
-    head = makeSyntheticHead();
-    albedo = makeSyntheticAlbedo(mapSize);
-    record.summary = "No head scan found: used the built-in head and its procedural albedo.";
+    const face::FaceModel subject = face::makeSyntheticSubject();
+    head = subject.neutral;
+    face::SkinMapParams skin;
+    skin.size = mapSize;
+    albedo = face::makeSkinMaps(head, nullptr, skin).albedo;
+    record.summary = "No head scan found: used the built-in procedural head and its procedural skin albedo.";
     IRA_TRY(image::saveImage(context.out / (dir + "albedo.exr"), albedo));
     IRA_TRY(image::saveImage(context.out / (dir + "albedo.png"), resize(albedo, previewSize, previewSize)));
     record.images.emplace_back(dir + "albedo.png", "procedural albedo");

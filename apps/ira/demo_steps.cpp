@@ -14,7 +14,9 @@ const std::vector<DemoStep>& demoSteps() {
       {"01-face-mesh", "The face mesh: loading, normals, tangents, glTF export", runFaceMeshStep},
       {"02-game-mesh", "A game-resolution mesh: simplification that keeps seams and openings", runGameMeshStep},
       {"03-scan-maps", "Scan maps: a textured head scan in linear colour", runScanMapsStep},
-      {"04-face-rig", "The face rig driven by an ARKit performance", runFaceRigStep},
+      {"04-face-rig", "The face rig driven by an ARKit performance; the twelve facial regions", runFaceRigStep},
+      {"05-skin-maps", "Procedural skin maps and their expression variants", runSkinMapsStep},
+      {"06-synthetic-scans", "Synthetic expression scans with ground-truth correspondence", runSyntheticScansStep},
   };
   return steps;
 }

@@ -35,5 +35,7 @@ Status runFaceMeshStep(const DemoContext& context, DemoStepRecord& record);
 Status runGameMeshStep(const DemoContext& context, DemoStepRecord& record);
 Status runScanMapsStep(const DemoContext& context, DemoStepRecord& record);
 Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record);
+Status runSkinMapsStep(const DemoContext& context, DemoStepRecord& record);
+Status runSyntheticScansStep(const DemoContext& context, DemoStepRecord& record);
 
 }  // namespace ira::cli

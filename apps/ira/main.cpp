@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   ira::cli::addInfoCommand(app);
   ira::cli::addConvertCommand(app);
   ira::cli::addFaceCommand(app);
+  ira::cli::addSynthCommand(app);
   ira::cli::addDemoCommand(app);
 
   app.parse_complete_callback([&] {

@@ -293,7 +293,8 @@ SkinMaps makeSkinMaps(const mesh::Mesh& mesh, const Eigen::MatrixXf* regionWeigh
     reach = static_cast<int>(std::ceil(maxReach / cellTexels));
   }
 
-  // Crow's feet: centroid and radius (texels) of each eye region, lateral side away from midline.
+  // Crow's feet: centroid of each eye region and the radius (texels) of its core (weight > 0.5),
+  // lateral side away from the midline.
   struct Eye {
     Vec2f centre = Vec2f::Zero();
     float radius = 0;
@@ -301,7 +302,7 @@ SkinMaps makeSkinMaps(const mesh::Mesh& mesh, const Eigen::MatrixXf* regionWeigh
   };
   std::array<Eye, 2> eyes;
   if (regionWeights) {
-    std::array<double, 2> mass{}, sx{}, sy{}, sxx{};
+    std::array<double, 2> mass{}, sx{}, sy{}, core{};
     double midSum = 0, midMass = 0;
     for (int y = 0; y < n; ++y) {
       for (int x = 0; x < n; ++x) {
@@ -314,7 +315,7 @@ SkinMaps makeSkinMaps(const mesh::Mesh& mesh, const Eigen::MatrixXf* regionWeigh
           mass[e] += w;
           sx[e] += w * x;
           sy[e] += w * y;
-          sxx[e] += w * (static_cast<double>(x) * x + static_cast<double>(y) * y);
+          core[e] += w > 0.5 ? 1.0 : 0.0;
         }
       }
     }
@@ -323,8 +324,8 @@ SkinMaps makeSkinMaps(const mesh::Mesh& mesh, const Eigen::MatrixXf* regionWeigh
       if (mass[e] < 4.0) continue;
       const double cx = sx[e] / mass[e], cy = sy[e] / mass[e];
       eyes[e].centre = Vec2f(static_cast<float>(cx), static_cast<float>(cy));
-      eyes[e].radius = static_cast<float>(
-          std::sqrt(std::max(sxx[e] / mass[e] - cx * cx - cy * cy, 1.0)) * 1.4);
+      // The radius of a disc with the area where the eye region dominates (weight > 0.5).
+      eyes[e].radius = static_cast<float>(std::sqrt(std::max(core[e], 1.0) / kPi));
       eyes[e].lateral = cx >= midX ? 1.0f : -1.0f;
     }
   }
@@ -397,8 +398,10 @@ SkinMaps makeSkinMaps(const mesh::Mesh& mesh, const Eigen::MatrixXf* regionWeigh
           const float dist = d.norm();
           if (dist < 1e-3f) continue;
           const float side = smoothstep(0.2f, 0.7f, eye.lateral * d.x() / dist);
-          const float ring = smoothstep(0.8f, 1.1f, dist / eye.radius) *
-                             (1.0f - smoothstep(1.5f, 2.2f, dist / eye.radius));
+          // From the eye region's edge outwards for about 15 mm (crow's feet reach 1-2 cm
+          // beyond the outer canthus).
+          const float outsideMm = (dist - eye.radius) * layout.mmPerTexel;
+          const float ring = smoothstep(0.0f, 3.0f, outsideMm) * (1.0f - smoothstep(9.0f, 16.0f, outsideMm));
           const float mask = side * ring * (1.0f - w[kMouth] - w[kNose]);
           if (mask <= 0) continue;
           const float angle = std::atan2(d.y(), eye.lateral * d.x());

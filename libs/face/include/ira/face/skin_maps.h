@@ -40,8 +40,8 @@ namespace ira::face {
 struct SkinMapParams {
   int size = 1024;               // square maps, size x size texels; >= 8
   std::uint32_t seed = 7;        // all noise and pore placement derive from it (deterministic)
-  float melanin = 0.06f;         // base epidermal melanin volume fraction (skin_spectral.h)
-  float hemoglobin = 0.02f;      // base dermal blood volume fraction
+  float melanin = 0.025f;        // base epidermal melanin volume fraction (skin_spectral.h)
+  float hemoglobin = 0.008f;     // base dermal blood volume fraction
   float mottling = 1.0f;         // scale of the low-frequency melanin/blood variation (0 = none)
   float poreDensity = 1.0f;      // multiplies every region's pore density; 1 = ~400 pores/cm² at
                                  // density-1 regions (0.5 mm spacing), 0 = no pores
