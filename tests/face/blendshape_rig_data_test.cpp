@@ -5,19 +5,11 @@
 
 #include "ira/face/ict_facekit.h"
 #include "ira/mesh/obj_io.h"
+#include "ict_kit.h"
 #include "test_data.h"
 
 namespace ira::face {
 namespace {
-
-const FaceModel& kit() {
-  static const FaceModel model = [] {
-    auto loaded = loadIctFaceKit(test::dataPath("ict-facekit"));
-    if (!loaded) throw std::runtime_error(loaded.error().message());
-    return std::move(*loaded);
-  }();
-  return model;
-}
 
 float maxAbsDifference(const std::vector<Vec3f>& a, const std::vector<Vec3f>& b) {
   float m = 0.0f;
@@ -26,7 +18,7 @@ float maxAbsDifference(const std::vector<Vec3f>& a, const std::vector<Vec3f>& b)
 }
 
 TEST(BlendshapeRigData, EveryExpressionObjReproducedAtWeightOne) {
-  const FaceModel& m = kit();
+  const FaceModel& m = ictKit();
   const BlendshapeRig rig(m);
   ASSERT_EQ(rig.vertexCount(), 26719u);
   std::vector<Vec3f> out;
@@ -51,7 +43,7 @@ TEST(BlendshapeRigData, EveryExpressionObjReproducedAtWeightOne) {
 }
 
 TEST(BlendshapeRigData, EyeCentresAndGaze) {
-  const FaceModel& m = kit();
+  const FaceModel& m = ictKit();
   BlendshapeRig rig(m);
   // Mirror-symmetric eyes about 3.3 cm either side of the midline, radius about 1.2 cm.
   EXPECT_GT(rig.leftEye().centre.x(), 2.5f);

@@ -14,23 +14,15 @@
 #include <cstdio>
 
 #include "ira/face/ict_facekit.h"
+#include "ict_kit.h"
 #include "test_data.h"
 
 namespace ira::face {
 namespace {
 
-const FaceModel& kit() {
-  static const FaceModel model = [] {
-    auto loaded = loadIctFaceKit(test::dataPath("ict-facekit"));
-    if (!loaded) throw std::runtime_error(loaded.error().message());
-    return std::move(*loaded);
-  }();
-  return model;
-}
-
 const FaceRegions& regions() {
   static const FaceRegions r = [] {
-    const FaceModel& m = kit();
+    const FaceModel& m = ictKit();
     const auto t0 = std::chrono::steady_clock::now();
     FaceRegions out = computeFaceRegions(m.neutral, m.landmarks68, *m.part("Face"));
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -42,7 +34,7 @@ const FaceRegions& regions() {
 
 TEST(FaceRegionsData, EveryRegionHasManyVertices) {
   const FaceRegions& r = regions();
-  const GeometryPart& face = *kit().part("Face");
+  const GeometryPart& face = *ictKit().part("Face");
   std::size_t total = 0;
   for (int k = 0; k < kFaceRegionCount; ++k) {
     const std::size_t count = r.dominantCount(k);
@@ -51,7 +43,7 @@ TEST(FaceRegionsData, EveryRegionHasManyVertices) {
     total += count;
   }
   EXPECT_EQ(total, face.vertexCount());
-  for (std::uint32_t v = face.vertexEnd; v < kit().vertexCount(); v += 97) EXPECT_EQ(r.dominant[v], -1);
+  for (std::uint32_t v = face.vertexEnd; v < ictKit().vertexCount(); v += 97) EXPECT_EQ(r.dominant[v], -1);
   for (std::uint32_t v = face.vertexBegin; v < face.vertexEnd; ++v) {
     ASSERT_NEAR(r.weights.row(v).sum(), 1.0f, 1e-5f) << v;
   }
@@ -59,22 +51,22 @@ TEST(FaceRegionsData, EveryRegionHasManyVertices) {
 
 TEST(FaceRegionsData, LandmarksFallInTheirRegions) {
   const FaceRegions& r = regions();
-  auto at = [&](int landmark) { return r.dominant[kit().landmarks68[static_cast<std::size_t>(landmark)]]; };
+  auto at = [&](int landmark) { return r.dominant[ictKit().landmarks68[static_cast<std::size_t>(landmark)]]; };
   EXPECT_EQ(at(30), kRegionNose);
   EXPECT_EQ(at(8), kRegionChin);
   // Multi-PIE 17-21 is the subject's right brow; on ICT the subject's left is +x.
-  ASSERT_LT(kit().neutral.positions[kit().landmarks68[19]].x(), 0.0f);
+  ASSERT_LT(ictKit().neutral.positions[ictKit().landmarks68[19]].x(), 0.0f);
   EXPECT_EQ(at(19), kRegionBrowR);
   EXPECT_EQ(at(24), kRegionBrowL);
   EXPECT_EQ(at(37), kRegionEyeR);
   EXPECT_EQ(at(44), kRegionEyeL);
   EXPECT_EQ(at(62), kRegionMouth);
   // The left regions lie at +x.
-  const GeometryPart& face = *kit().part("Face");
+  const GeometryPart& face = *ictKit().part("Face");
   for (int k : {kRegionBrowL, kRegionEyeL, kRegionCheekL, kRegionJawL}) {
     double sumX = 0.0;
     for (std::uint32_t v = face.vertexBegin; v < face.vertexEnd; ++v) {
-      if (r.dominant[v] == k) sumX += kit().neutral.positions[v].x();
+      if (r.dominant[v] == k) sumX += ictKit().neutral.positions[v].x();
     }
     EXPECT_GT(sumX, 0.0) << faceRegionNames()[static_cast<std::size_t>(k)];
   }
@@ -82,8 +74,8 @@ TEST(FaceRegionsData, LandmarksFallInTheirRegions) {
 
 TEST(FaceRegionsData, LeftAndRightRegionsMirror) {
   const FaceRegions& r = regions();
-  const GeometryPart& face = *kit().part("Face");
-  const auto& p = kit().neutral.positions;
+  const GeometryPart& face = *ictKit().part("Face");
+  const auto& p = ictKit().neutral.positions;
   std::size_t agree = 0;
   for (std::uint32_t v = face.vertexBegin; v < face.vertexEnd; ++v) {
     const Vec3f mirrored(-p[v].x(), p[v].y(), p[v].z());
@@ -105,7 +97,7 @@ TEST(FaceRegionsData, LeftAndRightRegionsMirror) {
 
 // Rasterises the face part's UV triangles with the interpolated region colours.
 TEST(FaceRegionsData, SavesUvPicture) {
-  const FaceModel& m = kit();
+  const FaceModel& m = ictKit();
   const mesh::Mesh& mesh = m.neutral;
   ASSERT_TRUE(mesh.hasUvs());
   const GeometryPart& face = *m.part("Face");

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ict_kit.h"
 #include "test_data.h"
 
 namespace ira::face {
@@ -14,17 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const FaceModel& kit() {
-  static const FaceModel model = [] {
-    auto loaded = loadIctFaceKit(test::dataPath("ict-facekit"));
-    if (!loaded) throw std::runtime_error(loaded.error().message());
-    return std::move(*loaded);
-  }();
-  return model;
-}
-
 TEST(IctFaceKitData, CountsNamesAndParts) {
-  const FaceModel& m = kit();
+  const FaceModel& m = ictKit();
   EXPECT_EQ(m.vertexCount(), 26719u);
   EXPECT_EQ(m.neutral.faceCount(), 26384u);
   ASSERT_EQ(m.expressionNames.size(), 57u);
@@ -78,7 +70,7 @@ TEST(IctFaceKitData, CountsNamesAndParts) {
 }
 
 TEST(IctFaceKitData, LandmarksAndRigidVertices) {
-  const FaceModel& m = kit();
+  const FaceModel& m = ictKit();
   ASSERT_EQ(m.landmarks68.size(), 68u);
   EXPECT_EQ(m.landmarks68[0], 1225u);
   EXPECT_EQ(m.landmarks68[67], 5966u);

@@ -16,19 +16,11 @@
 #include "ira/image/sampling.h"
 #include "ira/image/warp.h"
 #include "ira/mesh/uv_raster.h"
+#include "ict_kit.h"
 #include "test_data.h"
 
 namespace ira::face {
 namespace {
-
-const FaceModel& kit() {
-  static const FaceModel model = [] {
-    auto loaded = loadIctFaceKit(test::dataPath("ict-facekit"));
-    if (!loaded) throw std::runtime_error(loaded.error().message());
-    return std::move(*loaded);
-  }();
-  return model;
-}
 
 // Error statistics in cm, printed in mm.
 struct Stats {
@@ -81,7 +73,7 @@ image::Image testPattern(int size) {
 }
 
 TEST(SyntheticScanData, IctFacePositionsRecoveredFromSavedPositionMap) {
-  const FaceModel& m = kit();
+  const FaceModel& m = ictKit();
   const GeometryPart* face = m.part("Face");
   ASSERT_NE(face, nullptr);
   const BlendshapeRig rig(m);
