@@ -1,6 +1,6 @@
 // Blendshape rig speed on the full ICT-FaceKit head (26,719 vertices, 57 expressions):
-//  - BM_RigEvaluateSpeech/T: evaluate() over the 240 frames of performances/speech_8s.csv (ARKit
-//    weights mapped crudely to ICT names, eye and head rotations applied), T worker threads.
+//  - BM_RigEvaluateSpeech/T: evaluate() over the 240 frames of performances/speech_8s.csv (read,
+//    mapped by the shipped ARKit table, eye and head rotations applied), T worker threads.
 //  - BM_RigEvaluateRandom/T: 20 random active expressions per frame plus gaze and head motion.
 //  - BM_LoadIctFaceKit: loadIctFaceKit() of the whole kit (57 expressions + 10 identities).
 // Each reports wall-clock ms per frame (ms_per_frame) or per load (ms_per_load).
@@ -11,20 +11,20 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ira/core/parallel.h"
 #include "ira/face/blendshape_rig.h"
+#include "ira/face/arkit_mapping.h"
 #include "ira/face/ict_facekit.h"
+#include "ira/face/performance_csv.h"
+#include "ira/face/performance_pose.h"
 
 namespace {
 
@@ -49,59 +49,18 @@ const FaceModel& kit() {
   return model;
 }
 
-// "EyeBlinkLeft" -> "eyeBlink_L"; names without a side ("BrowInnerUp") -> both "_L" and "_R"
-// when the ICT kit splits them, else the plain name. Crude on purpose: the real mapping table is
-// the performance module's.
-std::vector<int> ictIndices(const FaceModel& m, std::string name) {
-  name[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
-  auto endsWith = [&](const std::string& s) {
-    return name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
-  };
-  std::vector<int> out;
-  if (endsWith("Left")) out.push_back(m.expressionIndex(name.substr(0, name.size() - 4) + "_L"));
-  else if (endsWith("Right")) out.push_back(m.expressionIndex(name.substr(0, name.size() - 5) + "_R"));
-  else {
-    out.push_back(m.expressionIndex(name));
-    out.push_back(m.expressionIndex(name + "_L"));
-    out.push_back(m.expressionIndex(name + "_R"));
-  }
-  std::erase(out, -1);
-  return out;
-}
-
+// The 240 frames of speech_8s.csv through the real pipeline: CSV reader, the shipped ARKit table,
+// and the per-frame pose (weights, gaze, head turn).
 std::vector<RigPose> speechFrames(const FaceModel& m) {
-  std::ifstream in(dataDir() / "performances/speech_8s.csv");
   std::vector<RigPose> frames;
-  std::string line;
-  if (!std::getline(in, line)) return frames;
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) header.push_back(cell);
-  }
-  while (std::getline(in, line)) {
-    RigPose pose;
-    pose.expressionWeights.assign(m.expressions.size(), 0.0f);
-    std::stringstream ss(line);
-    std::string cell;
-    float headYaw = 0, headPitch = 0, headRoll = 0;
-    for (std::size_t c = 0; std::getline(ss, cell, ',') && c < header.size(); ++c) {
-      if (c < 2) continue;
-      const float v = std::strtof(cell.c_str(), nullptr);
-      const std::string& h = header[c];
-      if (h == "HeadYaw") headYaw = v;
-      else if (h == "HeadPitch") headPitch = v;
-      else if (h == "HeadRoll") headRoll = v;
-      else if (h == "LeftEyeYaw") pose.leftEyeYaw = v;
-      else if (h == "LeftEyePitch") pose.leftEyePitch = v;
-      else if (h == "RightEyeYaw") pose.rightEyeYaw = v;
-      else if (h == "RightEyePitch") pose.rightEyePitch = v;
-      else
-        for (int j : ictIndices(m, h)) pose.expressionWeights[static_cast<std::size_t>(j)] = v;
-    }
-    pose.head = Eigen::AngleAxisf(headYaw, ira::Vec3f::UnitY()) * Eigen::AngleAxisf(headPitch, ira::Vec3f::UnitX()) *
-                Eigen::AngleAxisf(headRoll, ira::Vec3f::UnitZ());
-    frames.push_back(std::move(pose));
+  auto performance = ira::face::readPerformanceCsv(dataDir() / "performances/speech_8s.csv");
+  if (!performance) return frames;
+  auto mapped = ira::face::mapToRig(*performance, ira::face::defaultIctMapping(), m.expressionNames);
+  if (!mapped) return frames;
+  const ira::Vec3f pivot = ira::face::headPivot(m);
+  frames.resize(static_cast<std::size_t>(performance->frameCount()));
+  for (int f = 0; f < performance->frameCount(); ++f) {
+    ira::face::poseFromPerformance(*performance, *mapped, f, pivot, frames[static_cast<std::size_t>(f)]);
   }
   return frames;
 }
