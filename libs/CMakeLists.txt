@@ -1,4 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(image)
 add_subdirectory(mesh)
+add_subdirectory(flow)
 add_subdirectory(face)

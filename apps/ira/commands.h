@@ -19,5 +19,6 @@ void addConvertCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addFaceCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
+void addFlowCommand(CLI::App& app);
 
 }  // namespace ira::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   ira::cli::addConvertCommand(app);
   ira::cli::addFaceCommand(app);
   ira::cli::addSynthCommand(app);
+  ira::cli::addFlowCommand(app);
   ira::cli::addDemoCommand(app);
 
   app.parse_complete_callback([&] {

@@ -59,3 +59,18 @@ TEST(IraCliData, FacePoseRejectsABadFrameRange) {
 
 }  // namespace
 }  // namespace ira
+
+namespace ira {
+namespace {
+
+TEST(IraCliData, FlowEvalOnMiddleburyPrintsEveryRequestedMethod) {
+  const auto dir = test::dataPath("middlebury");
+  test::CommandResult r = test::runIra("flow eval '" + dir.string() + "' --method dis-variational dis-medium --json");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* part : {"\"RubberWhale\"", "\"Hydrangea\"", "\"dis-variational\"", "\"dis-medium\"", "\"epe\""}) {
+    EXPECT_NE(r.output.find(part), std::string::npos) << part << " missing from " << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace ira

@@ -1,0 +1,1 @@
+ira_add_test(flow DEPS ira::flow ira::image)
