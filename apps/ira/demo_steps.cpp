@@ -17,6 +17,7 @@ const std::vector<DemoStep>& demoSteps() {
       {"04-face-rig", "The face rig driven by an ARKit performance; the twelve facial regions", runFaceRigStep},
       {"05-skin-maps", "Procedural skin maps and their expression variants", runSkinMapsStep},
       {"06-synthetic-scans", "Synthetic expression scans with ground-truth correspondence", runSyntheticScansStep},
+      {"07-optical-flow", "Dense optical flow: OpenCV's flows and Ira's multichannel refinement", runFlowStep},
   };
   return steps;
 }

@@ -37,5 +37,6 @@ Status runScanMapsStep(const DemoContext& context, DemoStepRecord& record);
 Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record);
 Status runSkinMapsStep(const DemoContext& context, DemoStepRecord& record);
 Status runSyntheticScansStep(const DemoContext& context, DemoStepRecord& record);
+Status runFlowStep(const DemoContext& context, DemoStepRecord& record);
 
 }  // namespace ira::cli
