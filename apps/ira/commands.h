@@ -20,5 +20,6 @@ void addDemoCommand(CLI::App& app);
 void addFaceCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addFlowCommand(CLI::App& app);
+void addCorrespondCommand(CLI::App& app);
 
 }  // namespace ira::cli

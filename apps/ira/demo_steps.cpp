@@ -18,6 +18,7 @@ const std::vector<DemoStep>& demoSteps() {
       {"05-skin-maps", "Procedural skin maps and their expression variants", runSkinMapsStep},
       {"06-synthetic-scans", "Synthetic expression scans with ground-truth correspondence", runSyntheticScansStep},
       {"07-optical-flow", "Dense optical flow: OpenCV's flows and Ira's multichannel refinement", runFlowStep},
+      {"08-correspondence", "Scan correspondence (Vuvuzela): landmarks, Delaunay pre-warp, dense flow", runCorrespondStep},
   };
   return steps;
 }

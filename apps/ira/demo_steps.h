@@ -38,5 +38,6 @@ Status runFaceRigStep(const DemoContext& context, DemoStepRecord& record);
 Status runSkinMapsStep(const DemoContext& context, DemoStepRecord& record);
 Status runSyntheticScansStep(const DemoContext& context, DemoStepRecord& record);
 Status runFlowStep(const DemoContext& context, DemoStepRecord& record);
+Status runCorrespondStep(const DemoContext& context, DemoStepRecord& record);
 
 }  // namespace ira::cli

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   ira::cli::addFaceCommand(app);
   ira::cli::addSynthCommand(app);
   ira::cli::addFlowCommand(app);
+  ira::cli::addCorrespondCommand(app);
   ira::cli::addDemoCommand(app);
 
   app.parse_complete_callback([&] {

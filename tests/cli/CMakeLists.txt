@@ -1,4 +1,4 @@
-ira_add_test(cli DEPS ira::core ira::image ira::mesh ira::flow)
+ira_add_test(cli DEPS ira::core ira::image ira::mesh ira::flow ira::correspond)
 foreach(target ira_cli_tests ira_cli_data_tests)
   if(TARGET ${target})
     target_sources(${target} PRIVATE run_ira.cpp)

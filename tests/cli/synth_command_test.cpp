@@ -50,3 +50,26 @@ TEST(IraSynth, UnknownExpressionListsTheModelsShapes) {
 
 }  // namespace
 }  // namespace ira
+
+namespace ira {
+namespace {
+
+TEST(IraCorrespond, CorrespondsTwoSyntheticScansAndReportsTheTruthError) {
+  const fs::path out = test::scratchDir();
+  test::CommandResult synth = test::runIra("synth scans --built-in --size 192 --expressions neutral jawOpen=0.4 --out '" +
+                                           (out / "scans").string() + "'");
+  ASSERT_EQ(synth.exitCode, 0) << synth.output;
+  test::CommandResult r = test::runIra("correspond '" + (out / "scans" / "jawOpen0.4").string() + "' '" +
+                                       (out / "scans" / "neutral").string() + "' --out '" + (out / "corr").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("warp error against the ground truth"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / "corr" / "albedo.exr")) << r.output;
+
+  test::CommandResult missing = test::runIra("correspond '" + (out / "scans" / "neutral").string() + "' '" +
+                                             out.string() + "' --out '" + (out / "bad").string() + "'");
+  EXPECT_EQ(missing.exitCode, 1) << missing.output;
+  EXPECT_FALSE(fs::exists(out / "bad"));
+}
+
+}  // namespace
+}  // namespace ira

@@ -1,0 +1,116 @@
+#pragma once
+// Vuvuzela scan correspondence: the source (expression) scan's maps warped into the target
+// (neutral) scan's UV layout by a landmark pre-warp refined with dense optical flow.
+//
+// Based on: Vuvuzela (Ichikari, Alexander, Debevec), course notes
+// ../shared/reference/digital-ira-course-notes.txt lines 397-483:
+//  (1) "construct a Delaunay triangulation between the user supplied points and apply affine
+//      triangles to roughly pre-warp the source diffuse texture to the target" (delaunay_warp.h);
+//  (2) "use ... optical flow to compute a dense warp field from the pre-warped source diffuse
+//      texture to the target"; the textures are used "especially when over-sharpened"; "we paint
+//      black masks around occlusion regions in both source and target diffuse textures" and
+//      "pinned" points "are rasterized into small black dots at runtime";
+//  (3) "apply the dense warp to each one of our source texture maps, including diffuse,
+//      specular, specular normals, and point cloud".
+//
+// Conventions: pixels, centres at integer + 0.5, y down; displacements as image/warp.h
+// (warpImage(src, D)(p) = src(p + D(p))); flow as flow/flow_field.h.
+
+#include <cstddef>
+
+#include "ira/core/error.h"
+#include "ira/correspond/delaunay_warp.h"
+#include "ira/correspond/landmarks.h"
+#include "ira/face/scan_distortion.h"
+#include "ira/flow/compute_flow.h"
+#include "ira/flow/flow_confidence.h"
+#include "ira/image/image.h"
+
+namespace ira::correspond {
+
+struct CorrespondParams {
+  // Dense flow of step 2: DIS variational (flow_method.h) with a smoother, longer variational
+  // refinement than OpenCV's defaults (alpha 60, 10 iterations per scale); values are taken as
+  // display range (clamped to [0, 1] before the 8-bit conversion; albedo lies in (0, 1)).
+  // Tuned on the ICT data test (correspond_scans_data_test.cpp, 1024^2 neutral vs
+  // jawOpen 0.3 + mouthSmile_L 0.7): mean 0.31 / p99 2.1 texels vs 1.55 / 22 with OpenCV's
+  // defaults, sharpen 1 / sigma 1.5 and joint intensity stretching.
+  flow::ComputeFlowParams flow = [] {
+    flow::ComputeFlowParams p;
+    p.backend.method = flow::FlowMethod::kDisVariational;
+    p.backend.disVariationalAlpha = 60.0f;
+    p.backend.disVariationalIterations = 10;
+    p.backend.normalizeIntensity = false;
+    return p;
+  }();
+  PiecewiseAffineParams prewarp;  // step 1 corner handling
+  // Over-sharpening (unsharp mask, filter.h) of both diffuse inputs of the flow, 0 = off. Strong
+  // on purpose: skin albedo has little contrast, and the notes find "plenty of naturally occurring
+  // texture in the face, especially when over-sharpened" (on ICT: amount 1 -> mean 1.2 texels,
+  // amount 5 / sigma 3 -> 0.31).
+  float sharpenAmount = 5.0f;
+  float sharpenSigma = 3.0f;      // pixels
+  int pinRadius = 2;              // pixels: pinned landmarks become black discs of this radius
+  bool usePrewarp = true;         // false: no landmark pre-warp (zero displacement), flow alone
+  bool useFlow = true;            // false: the pre-warp alone (landmarks only)
+  bool paintMasks = true;         // paint texels with mask < 0.5 black in both flow inputs
+  bool rasterisePins = true;      // draw pinned landmarks as black dots in both flow inputs
+  flow::ConfidenceParams confidence;  // NCC of the result (flow_confidence.h)
+};
+
+// One scan as UV-space images of one size W x H (DESIGN.md section 3). Only albedo is required;
+// an empty map is skipped (stays empty in the result).
+struct ScanMaps {
+  image::Image albedo;    // W x H x 3 (or 1), linear diffuse albedo: the only map the flow sees
+  image::Image specular;  // W x H x 1
+  image::Image normal;    // W x H x 3, unit normals (renormalised after warping)
+  image::Image position;  // W x H x 3, point cloud in cm
+  image::Image mask;      // W x H x 1: 1 = valid, 0 = outside the scan or painted black around an
+                          // occlusion; empty = all valid
+};
+
+struct CorrespondResult {
+  // Target-size W x H x 2 ("u","v"), pixels: target pixel p shows source pixel p + D(p).
+  // D(p) = f(p) + d(p + f(p)) with d the pre-warp and f the flow (composeDisplacements(d, f)).
+  image::Image displacement;
+  image::Image prewarp;  // d alone (W x H x 2), for diagnostics
+  image::Image flow;     // f alone (W x H x 2; zero when useFlow = false)
+  ScanMaps warped;       // every non-empty source map warped by D (bilinear, clamped border); mask
+                         // = warped source mask >= 0.5 and inside the source image
+  image::Image difference;  // W x H x C: |warped albedo - target albedo| per channel
+  image::Image confidence;  // W x H x 1 in [0, 1]: NCC of target albedo vs warped source albedo
+  double seconds = 0.0;     // wall time of correspondScans
+};
+
+// Warps source into target's layout (steps 1-3 above):
+//  1. d = piecewiseAffineDisplacement(pairs, W, H) (zero when !usePrewarp).
+//  2. P = warpImage(source.albedo, d); T = target.albedo. With paintMasks, P *= [warp(source.mask,
+//     d) >= 0.5] and T *= [target.mask >= 0.5]; with rasterisePins, every pinned pair's TARGET
+//     position (where the pre-warp puts the source landmark too) becomes a black disc of radius
+//     pinRadius in both; both are then sharpened (amount, sigma). The flow f = computeFlow(T', P')
+//     is defined on target pixels: p in the target matches p + f(p) in the pre-warped source.
+//  3. D = composeDisplacements(d, f), i.e. D(p) = f(p) + d(p + f(p)); every source map warped by D;
+//     difference and NCC confidence against the target albedo.
+// Contract (checked): albedos non-empty with equal channel counts; target maps (and source maps)
+// share their scan's albedo size; masks, when present, 1 channel; pairs as piecewiseAffineDisplacement.
+// Errors: the flow backend's (e.g. unsupported channel counts).
+Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMaps& target, const LandmarkPairs& pairs,
+                                           const CorrespondParams& params = {});
+
+// Error of a correspondence against ground truth, in texels (pixels of the source image).
+struct WarpError {
+  double mean = 0.0;
+  double p99 = 0.0;         // 99th percentile (nearest rank)
+  std::size_t pixels = 0;   // target pixels evaluated
+};
+
+// For every target pixel p (centre (x + 0.5, y + 0.5)) with targetMask >= 0.5: c =
+// targetCanonicalUv(p) (the canonical UV the target shows there, face/synthetic_scan.h), s =
+// sourceDistortion.apply(c) (where the source scan shows it), true source pixel t = (s_u W,
+// (1 - s_v) H) with W x H the displacement's size (source and target scans of one size);
+// error = |p + D(p) - t|. Contract: displacement 2 ch; canonical UV 2 ch and mask 1 ch of the
+// displacement's size (mask may be empty = all pixels).
+WarpError warpErrorAgainstTruth(const image::Image& displacement, const image::Image& targetCanonicalUv,
+                                const face::ScanDistortion& sourceDistortion, const image::Image& targetMask);
+
+}  // namespace ira::correspond

@@ -1,0 +1,181 @@
+#include "ira/correspond/correspond_scans.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "ira/core/check.h"
+#include "ira/core/parallel.h"
+#include "ira/core/timer.h"
+#include "ira/image/filter.h"
+#include "ira/image/warp.h"
+
+namespace ira::correspond {
+namespace {
+
+// img *= [mask >= 0.5] per pixel (mask same size, 1 channel).
+void paintBlack(image::Image& img, const image::Image& mask) {
+  parallelForRange(0, img.pixelCount(), [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      if (mask.data()[i] >= 0.5f) continue;
+      for (int c = 0; c < img.channels(); ++c) img.data()[i * std::size_t(img.channels()) + std::size_t(c)] = 0.0f;
+    }
+  });
+}
+
+// Black disc of radius r (pixel centres within r of centre).
+void drawDot(image::Image& img, const Vec2f& centre, int r) {
+  const int x0 = std::max(0, int(std::floor(centre.x() - r))), x1 = std::min(img.width() - 1, int(std::ceil(centre.x() + r)));
+  const int y0 = std::max(0, int(std::floor(centre.y() - r))), y1 = std::min(img.height() - 1, int(std::ceil(centre.y() + r)));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const float dx = x + 0.5f - centre.x(), dy = y + 0.5f - centre.y();
+      if (dx * dx + dy * dy > float(r * r) + 0.25f) continue;
+      for (int c = 0; c < img.channels(); ++c) img.at(x, y, c) = 0.0f;
+    }
+  }
+}
+
+void checkMap(const image::Image& map, const image::Image& albedo, const char* what) {
+  IRA_CHECK(map.empty() || (map.width() == albedo.width() && map.height() == albedo.height()),
+            std::string("correspondScans: ") + what + " must have the albedo's size");
+}
+
+void checkScan(const ScanMaps& s, const char* which) {
+  IRA_CHECK(!s.albedo.empty(), std::string("correspondScans: empty ") + which + " albedo");
+  checkMap(s.specular, s.albedo, "specular");
+  checkMap(s.normal, s.albedo, "normal");
+  checkMap(s.position, s.albedo, "position");
+  checkMap(s.mask, s.albedo, "mask");
+  IRA_CHECK(s.mask.empty() || s.mask.channels() == 1, "correspondScans: masks must have 1 channel");
+}
+
+image::Image warpMap(const image::Image& map, const image::Image& d) {
+  if (map.empty()) return {};
+  return image::warpImage(map, d).image;
+}
+
+}  // namespace
+
+Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMaps& target, const LandmarkPairs& pairs,
+                                           const CorrespondParams& params) {
+  const Timer timer;
+  checkScan(source, "source");
+  checkScan(target, "target");
+  IRA_CHECK(source.albedo.channels() == target.albedo.channels(),
+            "correspondScans: source and target albedo need the same channel count");
+  const int w = target.albedo.width(), h = target.albedo.height();
+
+  CorrespondResult result;
+  // Step 1 (notes: "Delaunay triangulation ... affine triangles ... pre-warp").
+  if (params.usePrewarp) {
+    result.prewarp = piecewiseAffineDisplacement(pairs, w, h, params.prewarp);
+  } else {
+    result.prewarp = image::Image(w, h, 2);
+    result.prewarp.setChannelNames({"u", "v"});
+  }
+
+  // Step 2 (notes: flow between the pre-warped source diffuse and the target diffuse, with black
+  // masks around occlusions and pinned points as small black dots, on over-sharpened textures).
+  if (params.useFlow) {
+    image::Image pre = image::warpImage(source.albedo, result.prewarp).image;
+    image::Image tgt = target.albedo;
+    if (params.paintMasks) {
+      if (!source.mask.empty()) paintBlack(pre, image::warpImage(source.mask, result.prewarp).image);
+      if (!target.mask.empty()) paintBlack(tgt, target.mask);
+    }
+    if (params.rasterisePins) {
+      for (std::size_t i = 0; i < pairs.target.size() && i < pairs.pinned.size(); ++i) {
+        if (!pairs.pinned[i]) continue;
+        // The pre-warp maps target landmark t_i onto source landmark s_i (a triangulation vertex),
+        // so in the pre-warped source the pinned point lies at t_i as well.
+        const Vec2f at = params.usePrewarp ? pairs.target[i] : pairs.source[i];
+        drawDot(pre, at, params.pinRadius);
+        drawDot(tgt, pairs.target[i], params.pinRadius);
+      }
+    }
+    if (params.sharpenAmount > 0.0f) {
+      const image::SharpenParams sp{params.sharpenAmount, params.sharpenSigma};
+      pre = image::sharpen(pre, sp);
+      tgt = image::sharpen(tgt, sp);
+    }
+    // f on target pixels: target p matches pre-warped source p + f(p).
+    IRA_TRY_ASSIGN(result.flow, flow::computeFlow(tgt, pre, params.flow));
+  } else {
+    result.flow = image::Image(w, h, 2);
+  }
+  result.flow.setChannelNames({"u", "v"});
+
+  // Step 3: D(p) = f(p) + d(p + f(p)) ("warp by d, then by f", image/warp.h), applied to every map.
+  result.displacement = params.useFlow ? image::composeDisplacements(result.prewarp, result.flow) : result.prewarp;
+  result.displacement.setChannelNames({"u", "v"});
+  const image::Image& dd = result.displacement;
+  result.warped.albedo = warpMap(source.albedo, dd);
+  result.warped.specular = warpMap(source.specular, dd);
+  result.warped.position = warpMap(source.position, dd);
+  result.warped.normal = warpMap(source.normal, dd);
+  if (!result.warped.normal.empty() && result.warped.normal.channels() >= 3) {
+    image::Image& n = result.warped.normal;
+    const std::size_t nc = std::size_t(n.channels());
+    for (std::size_t i = 0; i < n.pixelCount(); ++i) {
+      float* v = n.data() + i * nc;
+      const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (len > 1e-8f) for (int c = 0; c < 3; ++c) v[c] /= len;
+    }
+  }
+  {
+    const image::WarpResult m = source.mask.empty() ? image::warpImage(image::Image(source.albedo.width(),
+                                                                                    source.albedo.height(), 1, 1.0f), dd)
+                                                    : image::warpImage(source.mask, dd);
+    result.warped.mask = image::Image(w, h, 1);
+    for (std::size_t i = 0; i < result.warped.mask.pixelCount(); ++i) {
+      result.warped.mask.data()[i] = (m.image.data()[i] >= 0.5f && m.valid.data()[i] > 0.5f) ? 1.0f : 0.0f;
+    }
+  }
+
+  const int channels = target.albedo.channels();
+  result.difference = image::Image(w, h, channels);
+  result.difference.setChannelNames(target.albedo.channelNames());
+  for (std::size_t i = 0; i < result.difference.valueCount(); ++i) {
+    result.difference.data()[i] = std::abs(result.warped.albedo.data()[i] - target.albedo.data()[i]);
+  }
+  result.confidence = flow::nccConfidence(target.albedo, source.albedo, dd, params.confidence);
+  result.seconds = timer.seconds();
+  return result;
+}
+
+WarpError warpErrorAgainstTruth(const image::Image& displacement, const image::Image& targetCanonicalUv,
+                                const face::ScanDistortion& sourceDistortion, const image::Image& targetMask) {
+  IRA_CHECK(displacement.channels() == 2, "warpErrorAgainstTruth: displacement needs 2 channels");
+  const int w = displacement.width(), h = displacement.height();
+  IRA_CHECK(targetCanonicalUv.width() == w && targetCanonicalUv.height() == h && targetCanonicalUv.channels() == 2,
+            "warpErrorAgainstTruth: canonical UV must be W x H x 2 of the displacement's size");
+  IRA_CHECK(targetMask.empty() || (targetMask.width() == w && targetMask.height() == h && targetMask.channels() == 1),
+            "warpErrorAgainstTruth: mask must be W x H x 1 of the displacement's size");
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(h));
+  parallelFor(0, std::size_t(h), [&](std::size_t yy) {
+    const int y = int(yy);
+    for (int x = 0; x < w; ++x) {
+      if (!targetMask.empty() && targetMask.at(x, y) < 0.5f) continue;
+      const Vec2f c(targetCanonicalUv.at(x, y, 0), targetCanonicalUv.at(x, y, 1));
+      const Vec2f s = sourceDistortion.apply(c);
+      const double tx = double(s.x()) * w, ty = (1.0 - double(s.y())) * h;
+      const double px = x + 0.5 + displacement.at(x, y, 0), py = y + 0.5 + displacement.at(x, y, 1);
+      rows[yy].push_back(std::hypot(px - tx, py - ty));
+    }
+  });
+  std::vector<double> all;
+  for (const auto& r : rows) all.insert(all.end(), r.begin(), r.end());
+  WarpError e;
+  e.pixels = all.size();
+  if (all.empty()) return e;
+  double sum = 0.0;
+  for (double v : all) sum += v;
+  e.mean = sum / double(all.size());
+  const std::size_t k = std::min(all.size() - 1, std::size_t(std::ceil(0.99 * double(all.size()))) - 1);
+  std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(k), all.end());
+  e.p99 = all[k];
+  return e;
+}
+
+}  // namespace ira::correspond
