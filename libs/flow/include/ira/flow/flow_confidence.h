@@ -13,8 +13,9 @@ namespace ira::flow {
 struct ConfidenceParams {
   int radius = 3;           // NCC window (2 radius + 1)² pixels; >= 1
   float sigma = 2.0f;       // Gaussian smoothing of the confidence map, pixels; <= 0 = none
-  float epsilon = 1e-4f;    // added to each window's variance (per value, linear units²) so that
-                            // flat, textureless windows get low confidence instead of noise
+  float epsilon = 1e-7f;    // added to each window's variance (per value, linear units²) so that
+                            // flat, textureless windows get low confidence instead of noise;
+                            // small because skin albedo varies by ~1e-5 within a 7 x 7 window
 };
 
 // width × height × 1 confidence in [0, 1]. W = image::warpImage(b, flow) (bilinear, clamped
