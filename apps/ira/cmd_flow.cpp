@@ -9,6 +9,7 @@
 #include "ira/core/log.h"
 #include "ira/core/timer.h"
 #include "ira/flow/compute_flow.h"
+#include "ira/flow/evaluate_flow.h"
 #include "ira/flow/flo_io.h"
 #include "ira/flow/flow_color.h"
 #include "ira/flow/flow_confidence.h"
@@ -92,12 +93,9 @@ Status runFlowEval(const FlowOptions& o) {
     IRA_TRY_ASSIGN(image::Image b, image::loadImage(sequence / "frame11.png"));
     IRA_TRY_ASSIGN(image::Image truth, flow::readFlo(sequence / "flow10.flo"));
     for (flow::FlowMethod method : methods) {
-      flow::ComputeFlowParams params;
-      params.backend.method = method;
-      Timer timer;
-      IRA_TRY_ASSIGN(image::Image field, flow::computeFlow(a, b, params));
-      const double seconds = timer.seconds();
-      const flow::FlowError error = flow::flowError(field, truth);
+      IRA_TRY_ASSIGN(const flow::FlowEvaluation run, flow::evaluateFlow(a, b, truth, method));
+      const flow::FlowError& error = run.error;
+      const double seconds = run.seconds;
       const std::string name = sequence.filename().string();
       if (o.json) {
         rows.push_back({{"sequence", name}, {"method", flow::flowMethodName(method)}, {"epe", error.meanEpe},

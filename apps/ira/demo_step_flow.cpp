@@ -5,8 +5,7 @@
 
 #include "demo_format.h"
 #include "demo_steps.h"
-#include "ira/core/timer.h"
-#include "ira/flow/compute_flow.h"
+#include "ira/flow/evaluate_flow.h"
 #include "ira/flow/flo_io.h"
 #include "ira/flow/flow_color.h"
 #include "ira/flow/flow_metrics.h"
@@ -50,14 +49,11 @@ Status runFlowStep(const DemoContext& context, DemoStepRecord& record) {
   IRA_TRY(image::saveImage(context.out / (dir + "truth.png"), flow::flowToColor(truth, {.maxFlow = 0})));
   record.images.emplace_back(dir + "truth.png", "ground truth (Middlebury colour coding)");
   for (flow::FlowMethod method : methods) {
-    flow::ComputeFlowParams params;
-    params.backend.method = method;
-    Timer timer;
-    IRA_TRY_ASSIGN(image::Image field, flow::computeFlow(a, b, params));
-    const double seconds = timer.seconds();
-    const flow::FlowError error = flow::flowError(field, truth);
+    IRA_TRY_ASSIGN(const flow::FlowEvaluation run, flow::evaluateFlow(a, b, truth, method));
+    const flow::FlowError& error = run.error;
+    const double seconds = run.seconds;
     const std::string name = flow::flowMethodName(method);
-    IRA_TRY(image::saveImage(context.out / (dir + name + ".png"), flow::flowToColor(field, {.maxFlow = 0})));
+    IRA_TRY(image::saveImage(context.out / (dir + name + ".png"), flow::flowToColor(run.flow, {.maxFlow = 0})));
     record.images.emplace_back(dir + name + ".png", name);
     record.numbers.emplace_back(name, "EPE " + fixed(error.meanEpe, 3, "px") + ", AE " + fixed(error.meanAngularDeg, 2, "deg") +
                                           ", " + fixed(seconds, 2, "s"));
