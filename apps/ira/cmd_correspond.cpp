@@ -4,9 +4,12 @@
 
 #include "commands.h"
 #include "ira/core/log.h"
+#include "ira/correspond/blendshape_export.h"
 #include "ira/correspond/correspond_scans.h"
 #include "ira/correspond/landmarks.h"
 #include "ira/correspond/scan_io.h"
+#include "ira/image/image_io.h"
+#include "ira/mesh/obj_io.h"
 #include "report.h"
 #include "scan_truth.h"
 
@@ -56,24 +59,79 @@ Status runCorrespond(const CorrespondOptions& o) {
   return {};
 }
 
+struct ExportOptions {
+  fs::path artistMesh, neutral, out;
+  std::vector<fs::path> shapes;
+  std::string faces = "all";
+};
+
+// Blendshapes from corresponded scans: each folder's position.exr (in the target layout) looked up
+// at the artist mesh's UVs, relative to the neutral target's position.exr.
+Status runExport(const ExportOptions& o) {
+  IRA_TRY_ASSIGN(mesh::Mesh artist, mesh::readObj(o.artistMesh));
+  IRA_TRY_ASSIGN(image::Image neutral, image::loadImage(o.neutral / "position.exr"));
+  correspond::ExportParams params;
+  if (o.faces != "all") {
+    const auto colon = o.faces.find(':');
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument(o.faces);
+      params.faceBegin = std::stoul(o.faces.substr(0, colon));
+      params.faceEnd = std::stoul(o.faces.substr(colon + 1));
+    } catch (const std::exception&) {
+      return Error::invalidInput("expected FIRST:END face indices or all, got '" + o.faces + "'").atField("--faces");
+    }
+  }
+  std::vector<correspond::ExportedShape> shapes;
+  for (const fs::path& dir : o.shapes) {
+    IRA_TRY_ASSIGN(image::Image position, image::loadImage(dir / "position.exr"));
+    IRA_TRY_ASSIGN(correspond::ExportedShape shape,
+                   correspond::exportBlendshape(artist, neutral, position, dir.filename().string(), params));
+    logInfo("{}: {} vertices move", shape.name, shape.delta.vertices.size());
+    shapes.push_back(std::move(shape));
+  }
+  IRA_TRY(correspond::writeBlendshapes(o.out, artist, shapes));
+  logInfo("ira correspond export: {} blendshapes (OBJ each, blendshapes.glb) in {}", shapes.size(), o.out.string());
+  return {};
+}
+
 }  // namespace
 
 void addCorrespondCommand(CLI::App& app) {
   static CorrespondOptions o;
   CLI::App* cmd = app.add_subcommand(
       "correspond", "Correspond a source scan to a target scan (landmarks, Delaunay pre-warp, dense flow)");
+  cmd->require_subcommand(0, 1);
   cmd->add_option("source", o.source, "Source scan folder (albedo.exr, specular.exr, normal.exr, position.exr, mask.png)")
-      ->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("target", o.target, "Target scan folder")->required()->check(CLI::ExistingDirectory);
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("target", o.target, "Target scan folder")->check(CLI::ExistingDirectory);
   cmd->add_option("--source-landmarks", o.sourceLandmarks, "Default: SOURCE/landmarks.json");
   cmd->add_option("--target-landmarks", o.targetLandmarks, "Default: TARGET/landmarks.json");
   cmd->add_option("--method", o.method, "Flow method (see `ira flow --help`)")->capture_default_str();
   cmd->add_flag("--no-prewarp", o.noPrewarp, "Skip the landmark pre-warp (flow alone)");
   cmd->add_flag("--no-flow", o.noFlow, "Skip the flow (landmark pre-warp alone)");
-  cmd->add_option("--out", o.out, "Output folder")->required();
-  cmd->callback([] {
+  cmd->add_option("--out", o.out, "Output folder");
+  cmd->callback([cmd] {
+    if (!cmd->get_subcommands().empty()) return;
+    if (o.source.empty() || o.target.empty() || o.out.empty()) {
+      exitCode() = reportError("correspond", Error::invalidInput("expected SOURCE TARGET --out DIR (or `ira correspond export`)"));
+      return;
+    }
     Status s = runCorrespond(o);
     exitCode() = s ? 0 : reportError("correspond", s.error());
+  });
+
+  static ExportOptions e;
+  CLI::App* exp = cmd->add_subcommand("export", "Blendshapes on an artist mesh from corresponded scans (OBJ each + one glTF)");
+  exp->add_option("shapes", e.shapes, "Folders written by `ira correspond` (position.exr in the target layout)")
+      ->required()->check(CLI::ExistingDirectory);
+  exp->add_option("--artist-mesh", e.artistMesh, "The artist mesh (OBJ) with UVs in the target scan's layout")
+      ->required()->check(CLI::ExistingFile);
+  exp->add_option("--neutral", e.neutral, "The neutral target scan folder (its position.exr)")->required()->check(CLI::ExistingDirectory);
+  exp->add_option("--faces", e.faces, "FIRST:END artist faces looked up (others keep the neutral), or all")->capture_default_str();
+  exp->add_option("--out", e.out, "Output folder")->required();
+  exp->callback([] {
+    Status s = runExport(e);
+    exitCode() = s ? 0 : reportError("correspond export", s.error());
   });
 }
 

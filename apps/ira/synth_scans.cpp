@@ -11,6 +11,7 @@
 #include "ira/face/blendshape_rig.h"
 #include "ira/face/skin_maps.h"
 #include "ira/image/sampling.h"
+#include "ira/mesh/obj_io.h"
 
 namespace ira::cli {
 namespace fs = std::filesystem;
@@ -84,6 +85,11 @@ Expected<SynthScansResult> writeSynthScans(const Subject& subject, const SynthSc
                                 subject.face->faceBegin, subject.face->faceEnd, params);
     accumulateSelfConsistency(subject, posed, scan, errorsMm);
     IRA_TRY(face::saveSyntheticScan(dir, scan));
+    // The neutral skin mesh with its UVs moved into this scan's layout: the "artist mesh with UVs
+    // on the target" that blendshape export (ira correspond export) needs when this is the target.
+    mesh::Mesh inLayout = subject.skin;
+    for (Vec2f& uv : inLayout.uvs) uv = scan.distortion.apply(uv);
+    IRA_TRY(mesh::writeObj(dir / "mesh_in_scan_layout.obj", inLayout));
     IRA_TRY(face::saveSkinMaps(dir / "skin", maps));
     const nlohmann::json marker = {{"version", 1}, {"expressions", job.expressions[i]}, {"subject", subject.description},
                                    {"size", job.size}, {"seed", params.seed}};

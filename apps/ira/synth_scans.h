@@ -4,8 +4,9 @@
 // per-scan UV layout. Used by `ira synth scans` and `ira demo`.
 //
 // Output: <out>/canonical/ (the neutral skin maps in the canonical UV layout) and one folder per
-// expression with the scan (see synthetic_scan.h and docs/formats.md) plus skin/ (that
-// expression's skin maps in the canonical layout). A folder with scan.json is complete and is
+// expression with the scan (see synthetic_scan.h and docs/formats.md), skin/ (that
+// expression's skin maps in the canonical layout) and mesh_in_scan_layout.obj (the neutral skin
+// mesh with its UVs in this scan's layout: the artist mesh for blendshape export onto it). A folder with scan.json is complete and is
 // kept when a run is resumed.
 
 #include <filesystem>

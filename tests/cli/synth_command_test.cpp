@@ -65,6 +65,14 @@ TEST(IraCorrespond, CorrespondsTwoSyntheticScansAndReportsTheTruthError) {
   EXPECT_NE(r.output.find("warp error against the ground truth"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out / "corr" / "albedo.exr")) << r.output;
 
+  test::CommandResult exported = test::runIra(
+      "correspond export '" + (out / "corr").string() + "' --artist-mesh '" +
+      (out / "scans" / "neutral" / "mesh_in_scan_layout.obj").string() + "' --neutral '" +
+      (out / "scans" / "neutral").string() + "' --out '" + (out / "shapes").string() + "'");
+  ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  EXPECT_TRUE(fs::exists(out / "shapes" / "corr.obj"));
+  EXPECT_TRUE(fs::exists(out / "shapes" / "blendshapes.glb"));
+
   test::CommandResult missing = test::runIra("correspond '" + (out / "scans" / "neutral").string() + "' '" +
                                              out.string() + "' --out '" + (out / "bad").string() + "'");
   EXPECT_EQ(missing.exitCode, 1) << missing.output;
