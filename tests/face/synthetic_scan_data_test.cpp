@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "ira/face/blendshape_rig.h"
+#include "ira/face/face_regions.h"
 #include "ira/face/ict_facekit.h"
 #include "ira/image/image_io.h"
 #include "ira/image/resize.h"
@@ -145,12 +146,30 @@ TEST(SyntheticScanData, IctFacePositionsRecoveredFromSavedPositionMap) {
   all.print("all corners  ");
   clean.print("clean corners");
   mixed.print("mixed corners");
-  // Bilinear sampling of a piecewise-linear map at a vertex (where it has a kink) is off by up to
-  // h/4 * |jump of the UV->position gradient|, so the must-show bound holds on average and for
-  // most corners, not for every one (see "Accuracy" in synthetic_scan.h).
-  EXPECT_LE(all.mean(), 0.005);                  // 0.05 mm
-  EXPECT_GE(clean.fractionWithin(0.005), 0.85);
-  EXPECT_LE(clean.worst, 0.1);                   // 1 mm
+  // Where the corners miss 0.05 mm, by region (dominant region of the vertex).
+  const FaceRegions regions = computeFaceRegions(m.neutral, m.landmarks68, *face);
+  std::array<int, kFaceRegionCount> missesByRegion{};
+  {
+    std::size_t i = 0;
+    for (std::size_t f = face->faceBegin; f < face->faceEnd; ++f) {
+      for (std::uint32_t k = 0; k < mesh.faceSize(f); ++k, ++i) {
+        const int r = regions.dominant[mesh.cornerPosition[mesh.corner(f, k)]];
+        if (all.errors[i] > 0.005 && r >= 0) ++missesByRegion[std::size_t(r)];
+      }
+    }
+  }
+  std::printf("[ info ]   corners beyond 0.05 mm by region:");
+  for (int r = 0; r < kFaceRegionCount; ++r) std::printf(" %s %d", faceRegionNames()[std::size_t(r)], missesByRegion[std::size_t(r)]);
+  std::printf("\n");
+  // The position map is pinned at the vertices (SyntheticScanParams::pinVertexPositions): every
+  // corner whose 2x2 footprint shows only faces around its own vertex reads back exactly; the rest
+  // share texels with another sheet of the surface (the open lips, nostril interiors) and get the
+  // least-squares compromise (see "Accuracy" in synthetic_scan.h). Measured at 2048^2 with this
+  // same pose: 99.0% of all corners within 0.05 mm, mean 0.0012 mm, max 0.23 mm.
+  EXPECT_GE(clean.fractionWithin(0.005), 1.0);   // 0.05 mm, every clean corner
+  EXPECT_LE(clean.worst, 0.0005);                // 0.005 mm
+  EXPECT_LE(all.mean(), 0.002);                  // 0.02 mm
+  EXPECT_GE(all.fractionWithin(0.005), 0.96);
   EXPECT_GT(scan.landmarks.size(), 40u);
   for (const ScanLandmark& l : scan.landmarks) {
     EXPECT_LT((l.pixel - l.truePixel).norm(), 6.0f);  // 1 px sigma

@@ -107,7 +107,8 @@ TEST(SyntheticScan, VertexAtTexelCentreReturnsItsPositionAndCanonicalUv) {
 // are linear in scan UV, so bilinear sampling is exact; at vertices the kink between triangles
 // costs at most h/4 * |gradient jump|, bounded here from the distortion's second derivative.
 TEST(SyntheticScan, RegularGridPositionsExactInsideTrianglesAndBoundedAtVertices) {
-  const SyntheticScanParams params = smallParams();
+  SyntheticScanParams params = smallParams();
+  params.pinVertexPositions = false;  // the raw rasterisation (pinning is tested below)
   const int n = 32, size = params.size;
   const mesh::Mesh m = grid(n, [](float a, float b) { return Vec2f(0.05f + 0.9f * a, 0.05f + 0.9f * b); });
   const std::vector<std::uint32_t> noLandmarks;
@@ -154,6 +155,33 @@ TEST(SyntheticScan, RegularGridPositionsExactInsideTrianglesAndBoundedAtVertices
   EXPECT_LE(worstVertex, bound);
   std::printf("[ info ] flat grid %dx%d at %d^2: max position error inside triangles %.2e cm (%d), at vertices %.2e cm (bound %.2e)\n",
               n, n, size, worstInside, tested, worstVertex, bound);
+}
+
+// The default pins the position map at the vertices: the same grid, now a bumpy surface so that
+// the raw map misses at the kinks, reads back every vertex exactly.
+TEST(SyntheticScan, PinnedPositionMapReturnsEveryVertexAtItsScanUv) {
+  SyntheticScanParams params = smallParams();
+  const int n = 32, size = params.size;
+  mesh::Mesh m = grid(n, [](float a, float b) { return Vec2f(0.05f + 0.9f * a, 0.05f + 0.9f * b); });
+  for (Vec3f& p : m.positions) p.z() = 0.8f * std::sin(0.9f * p.x()) * std::cos(0.7f * p.y());
+  const std::vector<std::uint32_t> noLandmarks;
+  auto worstAtVertices = [&](const SyntheticScan& scan) {
+    float worst = 0.0f;
+    for (std::size_t v = 0; v < m.vertexCount(); ++v) {
+      const Vec2f p = toPixel(scan.distortion.apply(m.uvs[v]), size);
+      worst = std::max(worst, (sample3(scan.position, p) - m.positions[v]).cwiseAbs().maxCoeff());
+    }
+    return worst;
+  };
+  params.pinVertexPositions = false;
+  const float raw = worstAtVertices(
+      makeSyntheticScan(m, m.positions, pattern(64, 64), nullptr, noLandmarks, 0, m.faceCount(), params));
+  params.pinVertexPositions = true;
+  const float pinned = worstAtVertices(
+      makeSyntheticScan(m, m.positions, pattern(64, 64), nullptr, noLandmarks, 0, m.faceCount(), params));
+  std::printf("[ info ] bumpy grid at %d^2: max error at vertices raw %.2e cm, pinned %.2e cm\n", size, raw, pinned);
+  EXPECT_GT(raw, 1e-3f);
+  EXPECT_LT(pinned, 1e-4f);
 }
 
 TEST(SyntheticScan, AlbedoIsCanonicalAlbedoAtCanonicalUv) {

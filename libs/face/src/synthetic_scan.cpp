@@ -9,6 +9,7 @@
 #include "ira/core/check.h"
 #include "ira/core/parallel.h"
 #include "ira/image/image_io.h"
+#include "ira/image/pin_bilinear_samples.h"
 #include "ira/image/sampling.h"
 #include "ira/mesh/normals.h"
 #include "ira/mesh/uv_raster.h"
@@ -141,6 +142,22 @@ SyntheticScan makeSyntheticScan(const mesh::Mesh& canonical, const std::vector<V
       }
     }
   }, 16);
+
+  if (params.pinVertexPositions) {
+    // Every scanned corner's vertex, seen at its scan UV (seams give a vertex several points).
+    std::vector<Vec2f> points;
+    std::vector<float> values;
+    for (std::size_t f = faceBegin; f < faceEnd; ++f) {
+      for (std::uint32_t k = 0; k < posed.faceSize(f); ++k) {
+        const std::uint32_t corner = posed.corner(f, k);
+        if (posed.cornerUv[corner] == mesh::kNoIndex) continue;
+        points.push_back(uvToPixel(posed.uvs[posed.cornerUv[corner]], n, n));
+        const Vec3f& p = posedPositions[posed.cornerPosition[corner]];
+        values.insert(values.end(), {p.x(), p.y(), p.z()});
+      }
+    }
+    image::pinBilinearSamples(scan.position, points, values);
+  }
 
   // Landmarks: the first corner of a scanned face at each landmark vertex.
   std::vector<std::uint32_t> firstCorner(canonical.vertexCount(), mesh::kNoIndex);

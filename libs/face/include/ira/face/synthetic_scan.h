@@ -44,8 +44,14 @@
 // footprint inside one triangle is exact to float rounding; at a vertex (a kink) bilinear sampling
 // is off by up to h/4 * |jump of the UV->position gradient| (h = 1 texel), and where two parts of
 // the mesh that are far apart in 3D lie within a texel in UV (the lips once the jaw opens) by up
-// to their 3D distance. Measured on ICT "Face", 1024^2, jawOpen 0.6 + mouthSmile_L 0.5: mean 0.040
-// mm, median 0.010 mm, p90 0.055 mm, max 1.5 mm (at the mouth slit).
+// to their 3D distance. Raw rasterisation measured on ICT "Face", 1024^2, jawOpen 0.6 +
+// mouthSmile_L 0.5: mean 0.040 mm, median 0.010 mm, p90 0.055 mm, max 1.5 mm (at the mouth slit).
+// With pinVertexPositions (default) the position map is then adjusted by image::pinBilinearSamples
+// so that the bilinear lookup at every scanned corner's scan UV returns its vertex's posed
+// position: exact wherever no two vertices share a 2x2 footprint; texels under a footprint move off
+// the surface by at most ~4x the kink error they remove (they are no longer exact at texel
+// centres). Blendshape export and the ground-truth checks read positions at vertices, which is why
+// the default pins them.
 //
 // Based on: Vuvuzela (Ichikari, Alexander, Debevec), course notes lines 397-483; DESIGN.md 3.
 
@@ -68,6 +74,7 @@ struct SyntheticScanParams {
   int maxFrequency = 3;              // full cycles across the unit square; ScanDistortion::random
   float landmarkNoisePixels = 1.0f;  // sigma of the isotropic Gaussian landmark noise, pixels
   std::uint32_t seed = 1;            // distortion = ScanDistortion::random(seed, ...); noise too
+  bool pinVertexPositions = true;    // make bilinear lookups of position at vertices exact (below)
 };
 
 struct ScanLandmark {
