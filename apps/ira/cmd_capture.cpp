@@ -228,6 +228,9 @@ Status runGraph(const GraphOptions& o) {
 
 }  // namespace
 
+void addCaptureSolveCommand(CLI::App& capture);  // [SOLVE] cmd_capture_solve.cpp
+void addCaptureTransferCommand(CLI::App& capture);  // [CAPGRAPH] cmd_capture_transfer.cpp
+
 void addCaptureCommand(CLI::App& app) {
   static SynthCaptureOptions s;
   static GraphOptions g;
@@ -280,6 +283,8 @@ void addCaptureCommand(CLI::App& app) {
     Status st = runGraph(g);
     exitCode() = st ? 0 : reportError("capture graph", st.error());
   });
+  addCaptureSolveCommand(*capture);  // [SOLVE] `ira capture solve`
+  addCaptureTransferCommand(*capture);  // [CAPGRAPH] `ira capture transfer`
 }
 
 }  // namespace ira::cli

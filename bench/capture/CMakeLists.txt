@@ -4,3 +4,10 @@ add_executable(ira_bench_capture_graph capture_graph_bench.cpp)
 target_link_libraries(ira_bench_capture_graph PRIVATE ira::capture ira::face ira::flow ira::image ira::core ira_build_flags)
 target_compile_definitions(ira_bench_capture_graph PRIVATE IRA_BENCH_DATA_DIR="${IRA_DATA_DIR}")
 add_dependencies(ira_bench ira_bench_capture_graph)
+# [SOLVE] The coupled tracking solve (issue 12; docs/capture-solve.md). Needs graph folders made by
+# `ira synth capture` + `ira capture graph --full`:
+#   build/release/bench/capture/ira_bench_capture_solve --graph speech_graph --out solve_bench.json
+add_executable(ira_bench_capture_solve solve_bench.cpp)
+target_link_libraries(ira_bench_capture_solve PRIVATE ira::capture ira::face ira::core ira_build_flags)
+target_compile_definitions(ira_bench_capture_solve PRIVATE IRA_BENCH_DATA_DIR="${IRA_DATA_DIR}")
+add_dependencies(ira_bench ira_bench_capture_solve)

@@ -5,8 +5,10 @@
 //     buildFlowGraph (quarter resolution, one view) and optionally (--full) the full-resolution
 //     flows of every retained edge in every view.
 // Options: --data DIR (default IRA_DATA or the configured data folder), --size WxH for stage 2
-// (default 640x360), --views N (6), --full, --out FILE.json, --work DIR (scratch, default
-// /tmp/ira_capture_bench). Prints what it measured and writes JSON.
+// (default 640x360), --views N (6), --full, --full-views K (full-resolution flows of the first K
+// views only, 0 = all; the JSON then also extrapolates the measured per-view time to all views),
+// --skip-edge (no stage 1), --out FILE.json, --work DIR (scratch, default /tmp/ira_capture_bench).
+// Prints what it measured and writes JSON.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -43,7 +45,8 @@ int main(int argc, char** argv) {
   fs::path data = std::getenv("IRA_DATA") ? fs::path(std::getenv("IRA_DATA")) : fs::path(IRA_BENCH_DATA_DIR);
   fs::path out = "capture_bench.json", work = "/tmp/ira_capture_bench";
   int width = 640, height = 360, views = 6;
-  bool full = false;
+  bool full = false, skipEdge = false;
+  int fullViews = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -52,6 +55,8 @@ int main(int argc, char** argv) {
     else if (a == "--work") work = next();
     else if (a == "--views") views = std::atoi(next().c_str());
     else if (a == "--full") full = true;
+    else if (a == "--full-views") fullViews = std::atoi(next().c_str());
+    else if (a == "--skip-edge") skipEdge = true;
     else if (a == "--size") {
       const std::string s = next();
       if (std::sscanf(s.c_str(), "%dx%d", &width, &height) != 2) return std::fprintf(stderr, "bad --size\n"), 2;
@@ -70,7 +75,7 @@ int main(int argc, char** argv) {
   report["workers"] = workerCount();
 
   // 1. Per-edge flow cost at 1280 x 720 (one view, 16 frames, the default static poses).
-  {
+  if (!skipEdge) {
     capture::SyntheticCaptureParams p;
     p.views = 1;
     p.width = 1280;
@@ -144,12 +149,23 @@ int main(int argc, char** argv) {
                 views, width, height, renderSeconds, stats.flowsComputed, stats.seconds, graph->staticEdges.size());
     if (full) {
       capture::EdgeFlowParams e;
+      e.maxViews = fullViews;
+      fs::remove_all(work / "speech_graph" / "flows" / "full");
       auto s = capture::computeEdgeFlows(made->capture, *graph, work / "speech_graph" / "flows" / "full", e);
       if (!s) return fail(s.error());
+      const int measuredViews = fullViews > 0 ? std::min(fullViews, views) : views;
+      const double perView = s->seconds / measuredViews;
+      stage["full_views_measured"] = measuredViews;
       stage["full_flows"] = s->flowsComputed;
       stage["full_s"] = s->seconds;
-      std::printf("full resolution: %zu flows in %.1f s (%.3f s per flow)\n", s->flowsComputed, s->seconds,
-                  s->seconds / double(std::max<std::size_t>(1, s->flowsComputed)));
+      stage["full_s_per_flow"] = s->seconds / double(std::max<std::size_t>(1, s->flowsComputed));
+      stage["full_all_views_s_extrapolated"] = perView * views;
+      stage["stage_total_s"] = renderSeconds + stats.seconds + perView * views;
+      std::printf("full resolution: %zu flows (%d of %d views) in %.1f s (%.3f s per flow); all %d views: %.0f s "
+                  "(extrapolated %s); whole stage (render + graph + full) %.0f s\n",
+                  s->flowsComputed, measuredViews, views, s->seconds,
+                  s->seconds / double(std::max<std::size_t>(1, s->flowsComputed)), views, perView * views,
+                  measuredViews == views ? "no, measured" : "linearly per view", renderSeconds + stats.seconds + perView * views);
     }
     report["graph_stage"] = stage;
   }

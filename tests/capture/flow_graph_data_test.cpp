@@ -1,9 +1,12 @@
 // The performance flow graph on a synthetic capture of speech_8s.csv (ICT-FaceKit, 6 views,
 // 320 x 180, 240 frames, CPU renderer): edges from the eyes-closed scan at the true blinks and
-// from the jaw-open scan where jawOpen peaks (precision/recall table); NCC confidence against the
-// true endpoint error (Spearman) on Middlebury and on synthetic static-dynamic pairs.
+// from the jaw-open scan where jawOpen peaks (precision/recall table with the chance level of each
+// measure, graph_evaluation.h), and whether the poses' curves carry the true activation; NCC
+// confidence against the true endpoint error (Spearman) on Middlebury and on synthetic
+// static-dynamic pairs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -118,12 +121,39 @@ TEST(FlowGraphSpeech, EdgesAtTheTrueBlinksAndJawOpenings) {
   std::printf("speech_8s.csv (240 frames, 6 views 320x180, graph view %d at %dx%d): %zu static-dynamic edges, %d temporal\n",
               d.graph.graphView, d.graph.graphWidth, d.graph.graphHeight, d.graph.staticEdges.size(),
               d.graph.temporalEdgeCount());
-  std::printf("%-18s %6s %6s %9s %7s %9s %7s %7s %8s\n", "static pose", "edges", "key", "precision", "recall",
-              "recallAny", "chance", "events", "peak a");
+  std::printf("%-18s %5s %4s %6s %6s %6s %6s %6s %6s %6s %6s %6s\n", "static pose", "edges", "key", "prec",
+              "rec", "recCh", "precA", "precCh", "recA", "recACh", "events", "peak a");
   for (const PoseEdgeScore& s : scores) {
-    std::printf("%-18s %6d %6d %9.2f %7.2f %9.2f %7.2f %7d %8.2f\n", s.pose.c_str(), s.edges, s.keyEdges, s.precision(),
-                s.recall(), s.recallAny(), s.chance, s.events, s.peakActivation);
+    std::printf("%-18s %5d %4d %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6d %6.2f\n", s.pose.c_str(), s.edges,
+                s.keyEdges, s.precision(), s.recall(), s.recallChance, s.precisionAny(), s.precisionChance, s.recallAny(),
+                s.chance, s.events, s.peakActivation);
   }
+  // Do the curves carry the pose? Pearson correlation, over the frames with a flow, between the
+  // true activation and (best key-region value - best other-region value) of the pose's curves.
+  auto keySignal = [&](const char* name) {
+    const int s = d.capture.staticIndex(name);
+    const std::vector<float> a = poseActivation(d.capture.statics[std::size_t(s)], d.truth);
+    std::vector<bool> key(face::kFaceRegionCount, false);
+    for (const std::string& r : d.capture.statics[std::size_t(s)].keyRegions) {
+      for (int k = 0; k < face::kFaceRegionCount; ++k) key[std::size_t(k)] = key[std::size_t(k)] || r == face::faceRegionNames()[std::size_t(k)];
+    }
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    int n = 0;
+    for (int f = 0; f < d.graph.frameCount; ++f) {
+      if (!d.graph.curves.computed(s, f)) continue;
+      float best[2] = {0.0f, 0.0f};
+      for (int r = 0; r < face::kFaceRegionCount; ++r) {
+        const float c = d.graph.curves.at(s, r, f);
+        if (!std::isnan(c)) best[key[std::size_t(r)] ? 0 : 1] = std::max(best[key[std::size_t(r)] ? 0 : 1], c);
+      }
+      const double x = a[std::size_t(f)], y = best[0] - best[1];
+      sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y, ++n;
+    }
+    return (n * sxy - sx * sy) / std::sqrt((n * sxx - sx * sx) * (n * syy - sy * sy));
+  };
+  const double jawSignal = keySignal("jaw_open"), closedSignal = keySignal("eyes_closed");
+  std::printf("corr(true activation, key-region - other-region confidence): jaw_open %.2f, eyes_closed %.2f\n", jawSignal,
+              closedSignal);
   for (const char* name : {"eyes_closed", "jaw_open"}) {
     const int s = d.capture.staticIndex(name);
     for (int r : {face::kRegionEyeL, face::kRegionMouth, face::kRegionForehead}) {
@@ -146,11 +176,20 @@ TEST(FlowGraphSpeech, EdgesAtTheTrueBlinksAndJawOpenings) {
   ASSERT_GE(closed.events, 3);  // speech_8s blinks three times
   EXPECT_GE(closed.recallAny(), 0.66);
   EXPECT_GT(closed.recallAny(), closed.chance);
+  EXPECT_GT(closed.precisionAny(), closed.precisionChance);
   EXPECT_GE(closed.recall(), 0.33);      // at least one blink is found by the eye regions
+  EXPECT_GT(closed.recall(), closed.recallChance);
   EXPECT_GE(closed.precision(), 0.5);
+  EXPECT_GT(closed.precision(), closed.precisionChance);
   ASSERT_GE(jaw.events, 1);
   EXPECT_GE(jaw.recallAny(), 0.5);
-  EXPECT_GE(jaw.precision(), 0.5);
+  EXPECT_GE(jaw.keyEdges, 1);
+  EXPECT_GT(jaw.precision(), jaw.precisionChance);
+  EXPECT_GT(jaw.recall(), jaw.recallChance);
+  // The key regions' confidence follows the true weights (the voting still picks mostly by the
+  // regions every scan matches; docs/capture.md "Why jaw-open edges are rare").
+  EXPECT_GT(jawSignal, 0.5);
+  EXPECT_GT(closedSignal, 0.2);
   // A sparse graph: far fewer static edges than candidate flows, more than one per pose.
   EXPECT_LT(d.graph.staticEdges.size(), std::size_t(240));
   EXPECT_GT(d.graph.staticEdges.size(), d.capture.statics.size());

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace ira::capture {
 namespace {
 
@@ -39,6 +41,13 @@ TEST(GraphEvaluation, PrecisionAndRecallOfKeyEdges) {
   EXPECT_DOUBLE_EQ(scores[1].precision(), 0.5);
   EXPECT_DOUBLE_EQ(scores[1].recall(), 0.5);
   EXPECT_EQ(scores[0].events, 0);  // neutral has no activation
+  // Chance levels: frames within 2 of a blink: 8..14 and 38..43 = 13 of 60.
+  EXPECT_NEAR(scores[1].precisionChance, 13.0 / 60.0, 1e-12);
+  EXPECT_EQ(scores[1].edgesHigh, 1);  // only the edge at 11; 30 and 50 are far from both blinks
+  EXPECT_NEAR(scores[1].precisionAny(), 1.0 / 3.0, 1e-12);
+  // 2 random key edges: blink 1 spans 7 frames, blink 2 spans 6.
+  const double expected = 0.5 * ((1 - std::pow(1 - 7.0 / 60, 2)) + (1 - std::pow(1 - 6.0 / 60, 2)));
+  EXPECT_NEAR(scores[1].recallChance, expected, 1e-12);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "ira/capture/flow_graph.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -7,6 +8,7 @@
 
 #include "ira/capture/capture_frames.h"
 #include "ira/capture/project_regions.h"
+#include "ira/capture/relit_statics.h"
 #include "ira/core/atomic_file.h"
 #include "ira/core/cancel.h"
 #include "ira/core/parallel.h"
@@ -14,6 +16,7 @@
 #include "ira/face/face_regions.h"
 #include "ira/flow/flo_io.h"
 #include "ira/flow/flow_method.h"
+#include "ira/image/image_io.h"
 #include "ira/image/resize.h"
 #include "ira/image/warp.h"
 #include "json_fields.h"
@@ -138,33 +141,76 @@ Expected<FlowGraph> buildFlowGraph(const Capture& capture, const GraphBuildParam
   std::atomic<bool> cancelled{false};
   std::vector<Error> errors;
   std::mutex mutex;
-  parallelFor(0, jobs.size(), [&](std::size_t j) {
-    if (cancelled || cancelRequested()) {
-      cancelled = true;
-      return;
-    }
-    const Job job = jobs[j];
-    const image::Image& a = statics[std::size_t(job.pose)];
-    const image::Image& b = dynamic[std::size_t(job.frame)];
-    const fs::path file = params.cacheDir.empty()
-                              ? fs::path()
-                              : params.cacheDir / "quarter" / (capture.statics[std::size_t(job.pose)].name + "_" +
-                                                               frameName(job.frame) + ".flo");
-    auto flow = cachedFlow(file, a, b, params.flow, computed, cached);
-    if (!flow) {
-      std::lock_guard lock(mutex);
-      errors.push_back(flow.error());
-      return;
-    }
+  auto fail = [&](const Error& e) {
+    std::lock_guard lock(mutex);
+    errors.push_back(e);
+  };
+  auto quarterFile = [&](const std::string& name) {
+    return params.cacheDir.empty() ? fs::path() : params.cacheDir / "quarter" / (name + ".flo");
+  };
+  // One construction flow: static image a (with its region map) to dynamic frame `frame`.
+  auto runJob = [&](int pose, int frame, const image::Image& a, const image::Image& regionMap, const std::string& name) {
+    const image::Image& b = dynamic[std::size_t(frame)];
+    auto flow = cachedFlow(quarterFile(name), a, b, params.flow, computed, cached);
+    if (!flow) return fail(flow.error());
     image::Image confidence = flow::nccConfidence(a, b, *flow, params.confidence);
     if (params.confidencePower != 1.0f) {
       for (float& c : confidence.values()) c = std::pow(std::max(c, 0.0f), params.confidencePower);
     }
-    const std::vector<float> means = regionMeans(confidence, regions[std::size_t(job.pose)]);
-    for (int r = 0; r < face::kFaceRegionCount; ++r) graph.curves.at(job.pose, r, job.frame) = means[std::size_t(r)];
+    const std::vector<float> means = regionMeans(confidence, regionMap);
+    for (int r = 0; r < face::kFaceRegionCount; ++r) graph.curves.at(pose, r, frame) = means[std::size_t(r)];
     const std::size_t n = ++done;
     if (params.onFlow) params.onFlow(n, jobs.size());
-  });
+  };
+  if (params.relitStatics.empty()) {
+    parallelFor(0, jobs.size(), [&](std::size_t j) {
+      if (cancelled || cancelRequested()) {
+        cancelled = true;
+        return;
+      }
+      const Job job = jobs[j];
+      runJob(job.pose, job.frame, statics[std::size_t(job.pose)], regions[std::size_t(job.pose)],
+             capture.statics[std::size_t(job.pose)].name + "_" + frameName(job.frame));
+    });
+  } else {
+    // Relit statics (notes 683-689): frame f flows from the static relit for its key frame. The
+    // regions of a relit static: its pose's region map warped by the flow relit -> static at rest.
+    IRA_TRY_ASSIGN(const RelitStatics relit, loadRelitStatics(params.relitStatics));
+    if (relit.poseNames.size() != capture.statics.size() || int(relit.viewNames.size()) != capture.viewCount() ||
+        relit.frameCount != frames ||
+        std::find(relit.renderedViews.begin(), relit.renderedViews.end(), view) == relit.renderedViews.end()) {
+      return Error::invalidInput("relit statics do not match the capture (poses, views or frames) or lack the graph view")
+          .inFile(relit.folder / "relit.json");
+    }
+    struct Group {
+      int pose, key;
+      std::vector<int> frames;
+    };
+    std::vector<Group> groups;
+    for (const Job& job : jobs) {
+      const int key = relit.keyFrame(job.frame);
+      if (groups.empty() || groups.back().pose != job.pose || groups.back().key != key) groups.push_back({job.pose, key, {}});
+      groups.back().frames.push_back(job.frame);
+    }
+    parallelFor(0, groups.size(), [&](std::size_t g) {
+      if (cancelled || cancelRequested()) {
+        cancelled = true;
+        return;
+      }
+      const Group& group = groups[g];
+      const std::string& poseName = capture.statics[std::size_t(group.pose)].name;
+      auto full = image::loadImage(relit.image(group.pose, view, group.key));
+      if (!full) return fail(full.error());
+      const image::Image a = image::resize(*full, w, h);
+      auto toRest = cachedFlow(quarterFile(poseName + "_relit_" + frameName(group.key) + "_to_rest"), a,
+                               statics[std::size_t(group.pose)], params.flow, computed, cached);
+      if (!toRest) return fail(toRest.error());
+      const image::Image& restRegions = regions[std::size_t(group.pose)];
+      image::Image regionMap = image::warpImage(restRegions, *toRest).image;
+      regionMap.setChannelNames(restRegions.channelNames());
+      for (int frame : group.frames) runJob(group.pose, frame, a, regionMap, poseName + "_relit_" + frameName(frame));
+    });
+  }
   if (cancelled) return Error::cancelled();
   if (!errors.empty()) return errors.front();
 

@@ -50,13 +50,14 @@ std::vector<PoseEdgeScore> scoreGraphEdges(const FlowGraph& graph, const Capture
       if (e.pose != int(s)) continue;
       ++score.edges;
       allFrames.push_back(e.frame);
-      if (!isKey[std::size_t(e.region)]) continue;
-      ++score.keyEdges;
-      keyFrames.push_back(e.frame);
       bool near = false;
       for (int f = std::max(0, e.frame - params.tolerance); f <= std::min(frames - 1, e.frame + params.tolerance); ++f) {
         near = near || high[std::size_t(f)];
       }
+      score.edgesHigh += near;
+      if (!isKey[std::size_t(e.region)]) continue;
+      ++score.keyEdges;
+      keyFrames.push_back(e.frame);
       score.keyEdgesHigh += near;
     }
     for (int f = 0; f < frames;) {
@@ -72,6 +73,8 @@ std::vector<PoseEdgeScore> scoreGraphEdges(const FlowGraph& graph, const Capture
       for (int k : allFrames) foundAny = foundAny || (k >= f - params.tolerance && k <= end + params.tolerance);
       score.eventsFound += found;
       score.eventsFoundAny += foundAny;
+      const int span = std::min(frames - 1, end + params.tolerance) - std::max(0, f - params.tolerance) + 1;
+      score.recallChance += 1.0 - std::pow(1.0 - double(span) / frames, score.keyEdges);
       f = end + 1;
     }
     int nearEvent = 0;
@@ -84,6 +87,8 @@ std::vector<PoseEdgeScore> scoreGraphEdges(const FlowGraph& graph, const Capture
     }
     const double q = frames > 0 ? double(nearEvent) / frames : 0.0;
     score.chance = score.events > 0 ? 1.0 - std::pow(1.0 - q, score.edges) : 0.0;
+    score.precisionChance = q;
+    score.recallChance = score.events > 0 ? score.recallChance / score.events : 0.0;
     scores.push_back(score);
   }
   return scores;

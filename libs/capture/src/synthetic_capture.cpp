@@ -1,6 +1,6 @@
 #include "ira/capture/synthetic_capture.h"
 
-#include "cpu_shading.h"
+#include "capture_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,24 +39,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using SubMesh = PartMesh;
-
-struct DrawnPart {
-  SubMesh sub;
-  render::Material material;
-  render::Buffer upload;
-  std::unique_ptr<render::GpuMeshDeformer> deformer;
-};
-
-std::vector<render::gpu::GpuLight> lightsFor(CaptureLighting lighting, Vec3f& ambient) {
-  using render::shading::makeDirectionalLight;
-  if (lighting == CaptureLighting::kEven) {
-    ambient = Vec3f::Constant(0.12f);
-    return {makeDirectionalLight(Vec3f(-0.45f, -0.35f, -0.82f).normalized(), Vec3f(1.0f, 0.97f, 0.93f), 2.2f),
-            makeDirectionalLight(Vec3f(0.45f, -0.35f, -0.82f).normalized(), Vec3f(0.95f, 0.97f, 1.0f), 2.2f)};
-  }
-  ambient = Vec3f(0.02f, 0.025f, 0.035f);
-  return {makeDirectionalLight(Vec3f(-0.85f, -0.3f, -0.43f).normalized(), Vec3f(1.0f, 0.85f, 0.65f), 5.0f)};
-}
 
 // Performance pose at fractional frame t (clamped), expressions and eyes interpolated linearly,
 // head from the interpolated angles times headScale.
@@ -137,121 +119,18 @@ Expected<SyntheticCaptureResult> makeSyntheticCapture(render::VulkanContext* ctx
   const int w = params.width, h = params.height;
   const double fps = performance.fps;
 
-  // Rig, mapping, regions, skin maps.
+  // Rig, mapping, and the scene (parts, skin maps, lights, renderer).
   const face::BlendshapeRig rig(model);
   IRA_TRY_ASSIGN(const face::MappedPerformance mapped,
                  face::mapToRig(performance, face::defaultIctMapping(), model.expressionNames));
   const Vec3f pivot = face::headPivot(model);
-  const face::FaceRegions regions = face::computeFaceRegions(model.neutral, model.landmarks68, *facePart);
-  face::SkinMapParams skinParams;
-  skinParams.size = params.skinMapSize;
-  skinParams.seed = params.seed + 6;
-  const face::SkinMaps maps = face::makeSkinMaps(model.neutral, &regions.weights, skinParams);
-  image::Image normalMap(maps.normal.width(), maps.normal.height(), 3);
-  image::Image specGloss(maps.specular.width(), maps.specular.height(), 3, 1.0f);
-  for (int y = 0; y < normalMap.height(); ++y) {
-    for (int x = 0; x < normalMap.width(); ++x) {
-      for (int c = 0; c < 3; ++c) normalMap.at(x, y, c) = 0.5f * maps.normal.at(x, y, c) + 0.5f;
-      specGloss.at(x, y, 0) = std::clamp(maps.specular.at(x, y) / 1.2f, 0.0f, 1.0f);
-    }
-  }
-
-  // Renderer and the drawn parts.
-  std::unique_ptr<render::Renderer> renderer;
-  if (gpu) {
-    IRA_TRY_ASSIGN(renderer, render::Renderer::create(*ctx, {std::uint32_t(w), std::uint32_t(h)}));
-  }
-  std::vector<DrawnPart> parts;
-  auto addPart = [&](std::vector<std::string> names, render::Material material) {
-    DrawnPart part;
-    part.sub = extractParts(model, names);
-    part.material = material;
-    if (!part.sub.mesh.positions.empty() && part.sub.mesh.faceCount() > 0) parts.push_back(std::move(part));
-  };
-  render::Material skin;
-  skin.albedo = Vec3f::Ones();
-  skin.albedoMap = &maps.albedo;
-  skin.normalMap = &normalMap;
-  skin.specGlossMap = &specGloss;
-  addPart({"Face", "Head and Neck"}, skin);
-  render::Material flat;
-  flat.specularScale = 0.3f;
-  flat.albedo = Vec3f(0.35f, 0.1f, 0.1f);
-  addPart({"Mouth socket", "Gums and tongue"}, flat);
-  flat.albedo = Vec3f(0.8f, 0.78f, 0.7f);
-  addPart({"Teeth"}, flat);
-  flat.albedo = Vec3f(0.78f, 0.76f, 0.74f);
-  flat.specularScale = 1.0f;
-  flat.gloss = 0.8f;
-  addPart({"Sclera left", "Sclera right"}, flat);
-  flat.albedo = Vec3f(0.12f, 0.07f, 0.04f);
-  addPart({"Iris left", "Iris right"}, flat);
-  struct BufferGuard {
-    render::VulkanContext* ctx;
-    std::vector<DrawnPart>& parts;
-    ~BufferGuard() {
-      if (ctx == nullptr) return;
-      ctx->waitIdle();
-      for (DrawnPart& p : parts) {
-        p.deformer.reset();
-        render::destroyBuffer(*ctx, p.upload);
-      }
-    }
-  } guard{gpu ? ctx : nullptr, parts};
-  // The CPU path draws one mesh of all parts with a material per face.
-  mesh::Mesh cpuMesh;
-  std::vector<std::uint32_t> cpuVertices;
-  std::vector<int> cpuFaceMaterial;
-  std::vector<detail::CpuMaterial> cpuMaterials;
-  if (!gpu) {
-    cpuMesh.uvs = model.neutral.uvs;
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      const mesh::Mesh& sm = parts[i].sub.mesh;
-      const std::uint32_t offset = std::uint32_t(cpuMesh.positions.size());
-      cpuMesh.positions.insert(cpuMesh.positions.end(), sm.positions.begin(), sm.positions.end());
-      cpuVertices.insert(cpuVertices.end(), parts[i].sub.vertices.begin(), parts[i].sub.vertices.end());
-      for (std::size_t f = 0; f < sm.faceCount(); ++f) {
-        std::vector<std::uint32_t> pos, uv;
-        for (std::uint32_t k = 0; k < sm.faceSize(f); ++k) {
-          pos.push_back(sm.cornerPosition[sm.corner(f, k)] + offset);
-          if (sm.hasUvs()) uv.push_back(sm.cornerUv[sm.corner(f, k)]);
-        }
-        cpuMesh.addFace(pos, uv);
-        cpuFaceMaterial.push_back(int(i));
-      }
-      const render::Material& rm = parts[i].material;
-      detail::CpuMaterial cm;
-      cm.albedo = rm.albedo;
-      cm.albedoMap = rm.albedoMap;
-      cm.specular = 0.04f * rm.specularScale;
-      cm.exponent = std::exp2(14.0f * rm.gloss);
-      cpuMaterials.push_back(cm);
-    }
-  }
-  for (std::size_t i = 0; gpu && i < parts.size(); ++i) {
-    IRA_TRY_ASSIGN(const std::uint32_t instance, renderer->addMesh(parts[i].sub.mesh, parts[i].material));
-    IRA_TRY_ASSIGN(parts[i].upload, render::createBuffer(*ctx, parts[i].sub.vertices.size() * 3 * sizeof(float),
-                                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, render::MemoryUsage::kUpload));
-    IRA_TRY_ASSIGN(parts[i].deformer,
-                   render::GpuMeshDeformer::create(*ctx, parts[i].sub.mesh, renderer->gpuMesh(instance)));
-  }
-  if (gpu) {
-    renderer->addComputeStep([&parts](VkCommandBuffer cmd) {
-      for (DrawnPart& p : parts) p.deformer->record(cmd, p.upload);
-    });
-  }
-  auto upload = [&parts](const std::vector<Vec3f>& positions) {
-    for (DrawnPart& p : parts) {
-      float* dst = static_cast<float*>(p.upload.mapped);
-      for (std::size_t i = 0; i < p.sub.vertices.size(); ++i) {
-        std::memcpy(dst + 3 * i, positions[p.sub.vertices[i]].data(), 3 * sizeof(float));
-      }
-    }
-  };
+  IRA_TRY_ASSIGN(const std::unique_ptr<detail::CaptureScene> scene,
+                 detail::CaptureScene::create(ctx, model, w, h, params.lighting, params.renderer, params.skinMapSize,
+                                              params.seed));
+  const face::FaceRegions& regions = scene->regions();
 
   // Cameras on an arc around the face.
-  AlignedBox3f faceBox;
-  for (std::uint32_t v = facePart->vertexBegin; v < facePart->vertexEnd; ++v) faceBox.extend(model.neutral.positions[v]);
+  const AlignedBox3f faceBox = scene->faceBox();
   const render::Camera front = render::Camera::framing(faceBox, Vec3f::UnitZ(), params.verticalFovDegrees, params.fill);
   std::vector<render::Camera> renderCameras;
   Capture capture;
@@ -282,29 +161,13 @@ Expected<SyntheticCaptureResult> makeSyntheticCapture(render::VulkanContext* ctx
     }
     capture.views.push_back(std::move(view));
   }
-  render::FrameInput input;
-  input.lights = lightsFor(params.lighting, input.ambient);
   const float headScale = params.lighting == CaptureLighting::kUncontrolled ? params.uncontrolledHeadScale : 1.0f;
   std::mt19937 noiseRng(params.seed + 1);
   SyntheticCaptureResult result;
-  std::vector<detail::CpuLight> cpuLights;
-  for (const auto& l : input.lights) {
-    cpuLights.push_back({Vec3f(l.directionRange.x, l.directionRange.y, l.directionRange.z),
-                         Vec3f(l.colorIntensity.x, l.colorIntensity.y, l.colorIntensity.z) * l.colorIntensity.w});
-  }
-  std::vector<Vec3f> cpuPositions(cpuVertices.size());
   auto renderView = [&](int v, const std::vector<Vec3f>& posed) -> Expected<image::Image> {
     ++result.imagesRendered;
-    if (!gpu) {
-      for (std::size_t i = 0; i < cpuVertices.size(); ++i) cpuPositions[i] = posed[cpuVertices[i]];
-      const image::Image out = detail::renderCpu(cpuMesh, cpuPositions, cpuFaceMaterial, cpuMaterials, cpuLights,
-                                                 input.ambient, capture.views[std::size_t(v)].camera);
-      return toRgbWithNoise(out, params.noiseSigma, noiseRng);
-    }
-    upload(posed);
-    input.camera = renderCameras[std::size_t(v)];
-    IRA_TRY(renderer->render(input));
-    IRA_TRY_ASSIGN(image::Image out, renderer->readOutput());
+    IRA_TRY_ASSIGN(const image::Image out,
+                   scene->render(posed, renderCameras[std::size_t(v)], capture.views[std::size_t(v)].camera));
     return toRgbWithNoise(out, params.noiseSigma, noiseRng);
   };
 
@@ -407,8 +270,7 @@ Expected<SyntheticCaptureResult> makeSyntheticCapture(render::VulkanContext* ctx
       }
     }
     if (f == 0 && gpu) {
-      std::string passes;
-      for (const auto& [name, ms] : renderer->lastFrame().gpu.passes) passes += " " + name + " " + std::to_string(ms);
+      const std::string passes = scene->gpuPassTimes();
       logInfo("synthetic capture: one view renders in {:.1f} ms wall (GPU ms per pass:{})",
               1e3 * timer.seconds() / params.views, passes);
     }

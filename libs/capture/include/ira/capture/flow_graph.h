@@ -90,6 +90,11 @@ struct GraphBuildParams {
   // Folder of the resumable cache: <cacheDir>/quarter/<pose>_<frame>.flo (and <pose>_regions
   // flows). A file present is read instead of computed. Empty = no cache.
   std::filesystem::path cacheDir;
+  // Relit statics (relit_statics.h; folder or relit.json), empty = the capture's statics. When
+  // set, the flow to frame f starts from the static relit and posed for f's key frame (notes
+  // 683-689), whose region map is the pose's map warped by the flow relit -> static at rest;
+  // cached as <pose>_relit_<frame>.flo and <pose>_relit_<key>_to_rest.flo.
+  std::filesystem::path relitStatics;
   // Called after each construction flow with (done, total) from worker threads (thread-safe
   // callee required, e.g. ira::Progress::advance).
   std::function<void(std::size_t, std::size_t)> onFlow;

@@ -17,6 +17,11 @@
 //   chance     = the recallAny that the same number of edges placed at uniformly random frames
 //                would reach on average: 1 - (1 - q)^edges, q = fraction of frames within
 //                `tolerance` of some event (an event-level approximation)
+//   precisionAny = edges of the pose (any region) within `tolerance` of a high frame / edges
+//   precisionChance = q: the precision (key or any) of edges at uniformly random frames
+//   recallChance = the expected key-edge recall of keyEdges uniformly random edges:
+//                mean over events of 1 - (1 - n_e / F)^keyEdges, n_e = the event's frames
+//                widened by `tolerance` on both sides (clipped to the sequence)
 #include <string>
 #include <vector>
 
@@ -42,6 +47,10 @@ struct PoseEdgeScore {
   int eventsFoundAny = 0;  // by any edge of the pose
   double chance = 0.0;
   float peakActivation = 0.0f;
+  int edgesHigh = 0;              // edges of the pose within tolerance of a high frame
+  double precisionChance = 0.0;   // q
+  double recallChance = 0.0;      // of keyEdges random edges
+  double precisionAny() const { return edges > 0 ? double(edgesHigh) / edges : 0.0; }
   double precision() const { return keyEdges > 0 ? double(keyEdgesHigh) / keyEdges : 0.0; }
   double recall() const { return events > 0 ? double(eventsFound) / events : 0.0; }
   double recallAny() const { return events > 0 ? double(eventsFoundAny) / events : 0.0; }

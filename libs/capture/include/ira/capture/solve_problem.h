@@ -1,0 +1,104 @@
+#pragma once
+// The inputs of the coupled performance-tracking solve (course notes lines 567-574; Fyffe et al.
+// 2014, section 5): the artist mesh (the part of the ICT-FaceKit neutral that is tracked), the
+// poses (static scans and dynamic frames) with their full-resolution flow-graph edges in every
+// used view, and the rasterised scan surfaces of the static poses (shrink-wrap, notes 651-665).
+// Loaded from a flow-graph folder written by `ira capture graph --full` (docs/capture.md) and the
+// capture it names; docs/capture-solve.md.
+//
+// Frames of reference: every pose p has vertex positions x_i^p in common head coordinates and a
+// rigid transform (R_p, t_p) head -> world (world = the capture's, cm). The neutral static pose's
+// transform is the identity (the static scans of a synthetic capture are rendered with the head at
+// rest; notes 677: "specified by the user").
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ira/capture/capture_camera.h"
+#include "ira/capture/capture_folder.h"
+#include "ira/capture/flow_graph.h"
+#include "ira/core/error.h"
+#include "ira/core/math.h"
+#include "ira/face/face_model.h"
+#include "ira/image/image.h"
+
+namespace ira::capture {
+
+// A pose of the solve: a static pose (index into Capture::statics) or a dynamic frame.
+struct SolvePoseId {
+  bool isStatic = false;
+  int index = 0;
+  bool operator==(const SolvePoseId&) const = default;
+};
+
+// One flow-graph edge p -> q in one view: flow (2 channels, pixels, flow_field.h convention) from
+// the image of pose p to the image of pose q, and its confidence (1 channel, [0, 1]). Empty images
+// = this view has no flow for the edge.
+struct SolveEdgeView {
+  image::Image flow;
+  image::Image confidence;
+};
+
+// The rasterised surface of a static scan in one view (notes 656: "a set of precomputed rasterized
+// views of the scan"): per pixel the world position and unit normal of the visible scan point (3
+// channels each), covered = 1 where the scan is seen.
+struct ScanView {
+  image::Image position;
+  image::Image normal;
+  image::Image covered;
+};
+
+// The tracked mesh: a subset of the artist (ICT neutral) vertices with its triangles and edges.
+struct SolveMesh {
+  std::vector<std::uint32_t> modelVertex;              // local vertex -> FaceModel vertex
+  std::vector<Vec3d> artist;                           // g_i (cm), head coordinates of the neutral
+  std::vector<std::array<std::uint32_t, 3>> triangles; // local indices
+  std::vector<std::array<std::uint32_t, 2>> edges;     // the mesh edge set E of (5), i < j
+  std::vector<double> rigidity;                        // r_i of section 5.6
+  std::vector<std::uint32_t> evaluation;               // local vertices of the error metrics
+  mesh::Mesh topology;                                 // the part mesh (UVs, for output OBJs)
+  std::size_t size() const { return modelVertex.size(); }
+};
+
+// The tracked mesh of the ICT-FaceKit: the "Face" part (skin of the face; no eyes, teeth or mouth
+// interior), rigidity r_i = 1 on the kit's rigid (skull) vertices and on the vertices that no
+// expression blendshape moves by more than 0.05 cm, `softRigidity` elsewhere,
+// evaluation vertices = the "Narrow face area". Contract: model has a "Face" part.
+SolveMesh makeSolveMesh(const face::FaceModel& model, double softRigidity = 0.01);
+
+// An edge of the solve between pose slots p and q (indices into SolveInput::poses) with one
+// SolveEdgeView per used view.
+struct SolveEdge {
+  int p = 0, q = 0;
+  std::vector<SolveEdgeView> views;
+};
+
+struct SolveInput {
+  Capture capture;
+  FlowGraph graph;
+  std::vector<int> viewIndices;            // capture views used (cameras[k] = capture view viewIndices[k])
+  std::vector<CaptureCamera> cameras;
+  SolveMesh mesh;
+  std::vector<SolveEdge> temporal;         // frame f -> f+1 for every f (p = q - 1 = frame slots)
+  std::vector<SolveEdge> statics;          // static pose -> frame, as graph.staticEdges
+  std::vector<std::vector<ScanView>> scans;  // per static pose, per used view (empty: no scan)
+};
+
+struct SolveLoadOptions {
+  std::vector<int> views;      // capture view indices; empty = all
+  bool neutralOnly = false;    // keep only the neutral's static edges (ablation, notes 7.5)
+  bool scans = true;           // rasterise the scan surfaces (needs ground truth static positions)
+};
+
+// Reads <graphDir>/graph.json, the capture it names, the full-resolution flows under
+// <graphDir>/flows/full/<cam>/ (edge_flows.h) of the chosen views, computes the confidence of the
+// temporal flows (NCC, flow_confidence.h: edge_flows.h stores none for them), and rasterises the
+// scans of the static poses from the ground truth's static positions (a synthetic capture's
+// "raw scans": the drawn skin parts "Face" + "Head and Neck" at each static pose). Errors: missing
+// files (naming them), unreadable flows, views out of range.
+Expected<SolveInput> loadSolveInput(const std::filesystem::path& graphDir, const face::FaceModel& model,
+                                    const SolveLoadOptions& options = {});
+
+}  // namespace ira::capture

@@ -1,0 +1,185 @@
+#include "ira/capture/solve_problem.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "ira/capture/capture_frames.h"
+#include "ira/capture/ground_truth.h"
+#include "ira/capture/part_mesh.h"
+#include "ira/capture/surface_raster.h"
+#include "ira/core/check.h"
+#include "ira/core/parallel.h"
+#include "ira/flow/flo_io.h"
+#include "ira/flow/flow_confidence.h"
+#include "ira/image/image_io.h"
+
+namespace ira::capture {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string frameName(int frame) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof(buffer), "%05d", frame);
+  return buffer;
+}
+
+Expected<image::Image> loadConfidence(const fs::path& file) {
+  IRA_TRY_ASSIGN(image::Image img, image::loadImage(file));
+  if (img.channels() == 1) return img;
+  image::Image one(img.width(), img.height(), 1);
+  for (int y = 0; y < img.height(); ++y) {
+    for (int x = 0; x < img.width(); ++x) one.at(x, y) = img.at(x, y, 0);
+  }
+  return one;
+}
+
+// World position / normal / coverage images of a mesh posed at `positions`, seen by camera.
+ScanView rasterScan(const mesh::Mesh& mesh, const std::vector<Vec3f>& positions, const CaptureCamera& camera) {
+  const SurfaceRaster raster = rasterizeSurface(mesh, positions, camera);
+  ScanView view;
+  view.position = image::Image(raster.width, raster.height, 3, 0.0f);
+  view.normal = image::Image(raster.width, raster.height, 3, 0.0f);
+  view.covered = image::Image(raster.width, raster.height, 1, 0.0f);
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      if (!raster.covered(x, y)) continue;
+      const std::size_t at = std::size_t(y) * raster.width + x;
+      const auto& tri = raster.triangle[at];
+      const Vec3f& b = raster.barycentric[at];
+      const Vec3f a0 = positions[tri[0]], a1 = positions[tri[1]], a2 = positions[tri[2]];
+      const Vec3f p = b[0] * a0 + b[1] * a1 + b[2] * a2;
+      Vec3f n = (a1 - a0).cross(a2 - a0);
+      if (n.norm() < 1e-12f) continue;
+      n.normalize();
+      const Vec3d toCamera = camera.centre() - p.cast<double>();
+      if (n.cast<double>().dot(toCamera) < 0) n = -n;  // face the camera
+      for (int c = 0; c < 3; ++c) {
+        view.position.at(x, y, c) = p[c];
+        view.normal.at(x, y, c) = n[c];
+      }
+      view.covered.at(x, y) = 1.0f;
+    }
+  }
+  return view;
+}
+
+}  // namespace
+
+SolveMesh makeSolveMesh(const face::FaceModel& model, double softRigidity) {
+  const face::GeometryPart* facePart = model.part("Face");
+  IRA_CHECK(facePart != nullptr, "makeSolveMesh: the model has no Face part");
+  PartMesh part = extractParts(model, {"Face"});
+  SolveMesh m;
+  m.modelVertex = part.vertices;
+  for (const Vec3f& p : part.mesh.positions) m.artist.push_back(p.cast<double>());
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (std::size_t f = 0; f < part.mesh.faceCount(); ++f) {
+    const std::uint32_t n = part.mesh.faceSize(f);
+    std::vector<std::uint32_t> v(n);
+    for (std::uint32_t k = 0; k < n; ++k) v[k] = part.mesh.cornerPosition[part.mesh.corner(f, k)];
+    for (std::uint32_t k = 1; k + 1 < n; ++k) m.triangles.push_back({v[0], v[k], v[k + 1]});
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t a = v[k], b = v[(k + 1) % n];
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  }
+  for (const auto& [a, b] : edges) m.edges.push_back({a, b});
+  // Rigid (skull-attached) vertices: the kit's rigid vertices, and the vertices that no expression
+  // blendshape moves by more than kStillCm (forehead top, temples, nose bridge: the paper's "eye
+  // sockets and temples"; the kit's own list has only ~24 vertices on the face).
+  constexpr float kStillCm = 0.05f;
+  std::vector<float> moved(model.vertexCount(), 0.0f);
+  for (const face::SparseDelta& d : model.expressions) {
+    for (std::size_t k = 0; k < d.size(); ++k) moved[d.vertices[k]] = std::max(moved[d.vertices[k]], d.offsets[k].norm());
+  }
+  std::vector<char> rigid(model.vertexCount(), 0);
+  for (std::uint32_t v : model.rigidVertices) rigid[v] = 1;
+  for (std::size_t v = 0; v < moved.size(); ++v) rigid[v] = rigid[v] || (moved[v] < kStillCm && !model.expressions.empty());
+  const face::GeometryPart* narrow = model.part("Narrow face area");
+  m.rigidity.resize(m.size());
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const std::uint32_t v = m.modelVertex[i];
+    m.rigidity[i] = rigid[v] ? 1.0 : softRigidity;
+    if (narrow == nullptr || narrow->containsVertex(v)) m.evaluation.push_back(std::uint32_t(i));
+  }
+  m.topology = std::move(part.mesh);
+  return m;
+}
+
+Expected<SolveInput> loadSolveInput(const fs::path& graphDir, const face::FaceModel& model,
+                                    const SolveLoadOptions& options) {
+  SolveInput in;
+  IRA_TRY_ASSIGN(in.graph, loadFlowGraph(graphDir / "graph.json"));
+  IRA_TRY_ASSIGN(in.capture, loadCapture(in.graph.capture));
+  in.viewIndices = options.views;
+  if (in.viewIndices.empty()) {
+    for (int v = 0; v < in.capture.viewCount(); ++v) in.viewIndices.push_back(v);
+  }
+  for (int v : in.viewIndices) {
+    if (v < 0 || v >= in.capture.viewCount()) {
+      return Error::invalidInput("view " + std::to_string(v) + " out of range (capture has " +
+                                 std::to_string(in.capture.viewCount()) + ")").atField("--views");
+    }
+    in.cameras.push_back(in.capture.views[std::size_t(v)].camera);
+  }
+  in.mesh = makeSolveMesh(model);
+  const int frames = in.graph.frameCount;
+  const std::size_t nv = in.viewIndices.size();
+  const fs::path full = graphDir / "flows" / "full";
+
+  in.temporal.resize(std::size_t(std::max(0, frames - 1)));
+  for (int f = 0; f + 1 < frames; ++f) {
+    in.temporal[std::size_t(f)].p = f;
+    in.temporal[std::size_t(f)].q = f + 1;
+    in.temporal[std::size_t(f)].views.resize(nv);
+  }
+  for (const StaticEdge& e : in.graph.staticEdges) {
+    if (options.neutralOnly && e.pose != 0) continue;
+    SolveEdge edge;
+    edge.p = e.pose;
+    edge.q = e.frame;
+    edge.views.resize(nv);
+    in.statics.push_back(std::move(edge));
+  }
+  // Flows, per view (temporal confidences need the frames, read in order).
+  std::vector<Status> status(nv);
+  parallelFor(0, nv, [&](std::size_t k) {
+    status[k] = [&]() -> Status {
+      const fs::path dir = full / in.cameras[k].name;
+      IRA_TRY_ASSIGN(CaptureFrames video, CaptureFrames::open(in.capture, in.viewIndices[k]));
+      image::Image previous;
+      IRA_TRY_ASSIGN(previous, video.frame(0));
+      for (int f = 0; f + 1 < frames; ++f) {
+        IRA_TRY_ASSIGN(image::Image next, video.frame(f + 1));
+        SolveEdgeView& ev = in.temporal[std::size_t(f)].views[k];
+        IRA_TRY_ASSIGN(ev.flow, flow::readFlo(dir / ("temporal_" + frameName(f) + ".flo")));
+        ev.confidence = flow::nccConfidence(previous, next, ev.flow);
+        previous = std::move(next);
+      }
+      for (SolveEdge& edge : in.statics) {
+        const std::string stem = "static_" + in.graph.poseNames[std::size_t(edge.p)] + "_" + frameName(edge.q);
+        IRA_TRY_ASSIGN(edge.views[k].flow, flow::readFlo(dir / (stem + ".flo")));
+        IRA_TRY_ASSIGN(edge.views[k].confidence, loadConfidence(dir / (stem + "_conf.exr")));
+      }
+      return {};
+    }();
+  });
+  for (const Status& s : status) IRA_TRY(s);
+
+  in.scans.resize(in.capture.statics.size());
+  if (options.scans && !in.capture.groundTruth.empty()) {
+    IRA_TRY_ASSIGN(const GroundTruth truth, loadGroundTruth(in.capture.groundTruth));
+    const PartMesh skin = extractParts(model, {"Face", "Head and Neck"});
+    for (std::size_t s = 0; s < in.capture.statics.size() && s < truth.staticNames.size(); ++s) {
+      IRA_TRY_ASSIGN(const std::vector<Vec3f> all, readStaticPositions(truth, int(s)));
+      const std::vector<Vec3f> positions = skin.gather(all);
+      in.scans[s].resize(nv);
+      parallelFor(0, nv, [&](std::size_t k) { in.scans[s][k] = rasterScan(skin.mesh, positions, in.cameras[k]); });
+    }
+  }
+  return in;
+}
+
+}  // namespace ira::capture
