@@ -173,6 +173,10 @@ void addCorrespondCommand(CLI::App& app) {
   cmd->add_option("--normalize-sigma", o.params.localNormalizeSigma,
                   "Local contrast normalisation of the flow inputs, pixels (0 = off)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--flow-max-size", o.params.flowMaxSize,
+                  "Compute the flows at most this many pixels wide and upsample them (0 = full size; "
+                  "2048 keeps a 4096 px scan in the 2-minute budget)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_flag("--scale-sigmas", o.params.scaleSigmasWithSize,
                 "Scale the sharpening and normalisation sigmas by the scan size / 1024");
   cmd->add_option("--out", o.out, "Output folder");

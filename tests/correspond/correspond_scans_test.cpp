@@ -1,5 +1,7 @@
 #include "ira/correspond/correspond_scans.h"
 
+#include "ira/correspond/correspond_preview.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -177,6 +179,89 @@ TEST(CorrespondScans, PinnedDotsAndMasksKeepTheAnswer) {
   double m = 0.0;
   for (float v : same->displacement.values()) m += std::abs(v);
   EXPECT_LT(m / double(same->displacement.valueCount()), 0.05);
+}
+
+TEST(CorrespondScans, PreviewModeWarpsTheAlbedoOnlyAndStaysWithinATexel) {
+  const Fixture f = makeFixture(256, 4);
+  const ScanMaps src = mapsOf(f.source), tgt = mapsOf(f.target);
+  const CorrespondParams preview = previewCorrespondParams();
+  EXPECT_EQ(preview.flowPasses, 1);
+  auto r = correspondScans(src, tgt, f.pairs, preview);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const WarpError e = warpErrorAgainstTruth(r->displacement, f.target.canonicalUv, f.source.distortion, f.target.mask);
+  CorrespondParams landmarksOnly;
+  landmarksOnly.useFlow = false;
+  auto rl = correspondScans(src, tgt, f.pairs, landmarksOnly);
+  ASSERT_TRUE(rl.ok());
+  const WarpError el = warpErrorAgainstTruth(rl->displacement, f.target.canonicalUv, f.source.distortion, f.target.mask);
+  std::printf("preview: mean %.3f p99 %.3f texels (landmarks only %.3f)\n", e.mean, e.p99, el.mean);
+  EXPECT_LT(e.mean, 1.0);
+  EXPECT_LT(e.mean, 0.5 * el.mean);
+  EXPECT_FALSE(r->warped.albedo.empty());
+  EXPECT_FALSE(r->warped.mask.empty());
+  EXPECT_TRUE(r->warped.position.empty());
+  EXPECT_TRUE(r->warped.normal.empty());
+  EXPECT_EQ(r->confidence.channels(), 1);
+  EXPECT_GE(r->timings.flow, 0.0);
+  EXPECT_LE(r->timings.prewarp + r->timings.flow + r->timings.warp + r->timings.confidence, r->seconds + 1e-6);
+}
+
+TEST(CorrespondScans, ACachedTargetInputGivesTheSameAnswer) {
+  Fixture f = makeFixture(128, 3);
+  f.pairs.pinned[1] = true;
+  const ScanMaps src = mapsOf(f.source), tgt = mapsOf(f.target);
+  const CorrespondParams params = previewCorrespondParams();
+  auto a = correspondScans(src, tgt, f.pairs, params);
+  const image::Image input = prepareTargetFlowInput(tgt, f.pairs, params);
+  auto b = correspondScans(src, tgt, f.pairs, params, input);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->displacement.valueCount(), b->displacement.valueCount());
+  for (std::size_t i = 0; i < a->displacement.valueCount(); ++i) {
+    ASSERT_EQ(a->displacement.data()[i], b->displacement.data()[i]) << i;
+  }
+}
+
+TEST(CorrespondScans, FlowsAtAReducedSizeAreUpsampledToTheScan) {
+  const Fixture f = makeFixture(256, 4);
+  const ScanMaps src = mapsOf(f.source), tgt = mapsOf(f.target);
+  CorrespondParams reduced;
+  reduced.flowMaxSize = 128;
+  auto r = correspondScans(src, tgt, f.pairs, reduced);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  ASSERT_EQ(r->displacement.width(), 256);
+  ASSERT_EQ(r->flow.width(), 256);
+  const WarpError e = warpErrorAgainstTruth(r->displacement, f.target.canonicalUv, f.source.distortion, f.target.mask);
+  CorrespondParams landmarksOnly;
+  landmarksOnly.useFlow = false;
+  auto rl = correspondScans(src, tgt, f.pairs, landmarksOnly);
+  ASSERT_TRUE(rl.ok());
+  const WarpError el = warpErrorAgainstTruth(rl->displacement, f.target.canonicalUv, f.source.distortion, f.target.mask);
+  std::printf("flows at 128 for 256 px: mean %.3f p99 %.3f texels (landmarks only %.3f)\n", e.mean, e.p99, el.mean);
+  EXPECT_LT(e.mean, 1.0);  // in 256 px texels: the 128 px flow's half texel doubles at most
+  EXPECT_LT(e.mean, 0.5 * el.mean);
+  EXPECT_EQ(prepareTargetFlowInput(tgt, f.pairs, reduced).width(), 128);
+}
+
+TEST(CorrespondPreview, ResizesEveryMapAndScalesTheLandmarks) {
+  const Fixture f = makeFixture(128, 3);
+  const ScanMaps small = resizeScan(mapsOf(f.source), 64);
+  for (const image::Image* m : {&small.albedo, &small.normal, &small.position, &small.mask}) {
+    EXPECT_EQ(m->width(), 64);
+    EXPECT_EQ(m->height(), 64);
+  }
+  for (float v : small.mask.values()) EXPECT_TRUE(v == 0.0f || v == 1.0f);
+  for (int y = 0; y < 64; y += 7) {
+    for (int x = 0; x < 64; x += 7) {
+      const float n = Vec3f(small.normal.at(x, y, 0), small.normal.at(x, y, 1), small.normal.at(x, y, 2)).norm();
+      if (small.mask.at(x, y) > 0.5f) {
+        EXPECT_NEAR(n, 1.0f, 1e-4f);
+      }
+    }
+  }
+  const LandmarkPairs half = scaleLandmarkPairs(f.pairs, 128, 64);
+  ASSERT_EQ(half.source.size(), f.pairs.source.size());
+  EXPECT_FLOAT_EQ(half.source[2].x(), f.pairs.source[2].x() * 0.5f);
+  EXPECT_FLOAT_EQ(half.target[4].y(), f.pairs.target[4].y() * 0.5f);
 }
 
 TEST(WarpErrorAgainstTruth, IsZeroForTheTrueDisplacementAndCountsTheMask) {

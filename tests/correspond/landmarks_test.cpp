@@ -72,5 +72,25 @@ TEST(PairLandmarks, FailsWithFewerThanThreePairs) {
   EXPECT_FALSE(pairLandmarks(src, dst).ok());
 }
 
+TEST(WriteLandmarksJson, RoundTripsIdsPixelsAndPins) {
+  const std::vector<Landmark> marks = {{7, {12.25f, 3.5f}, true}, {2, {0.5f, 1023.75f}, false}};
+  const auto path = writeFile("roundtrip.json", "");
+  ASSERT_TRUE(writeLandmarksJson(path, marks, 1024, 512).ok());
+  auto back = readLandmarksJson(path);
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  ASSERT_EQ(back->size(), 2u);
+  EXPECT_EQ((*back)[0].id, 7);
+  EXPECT_EQ((*back)[0].pixel, Vec2f(12.25f, 3.5f));
+  EXPECT_TRUE((*back)[0].pinned);
+  EXPECT_EQ((*back)[1].pixel, Vec2f(0.5f, 1023.75f));
+  EXPECT_FALSE((*back)[1].pinned);
+  const nlohmann::json j = landmarksToJson(marks, 1024, 512);
+  EXPECT_EQ(j["image_size"][1].get<int>(), 512);
+  auto fromJson = landmarksFromJson(j);
+  ASSERT_TRUE(fromJson.ok());
+  EXPECT_EQ(fromJson->size(), 2u);
+  EXPECT_FALSE(landmarksFromJson(nlohmann::json::array()).ok());
+}
+
 }  // namespace
 }  // namespace ira::correspond

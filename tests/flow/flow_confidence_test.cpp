@@ -4,6 +4,7 @@
 
 #include "flow_test_images.h"
 #include "ira/image/image_io.h"
+#include "ira/image/warp.h"
 #include "test_data.h"
 
 namespace ira::flow {
@@ -64,6 +65,20 @@ TEST(FlowConfidence, IdentityOnTheSameImageIsOne) {
   const image::Image c = nccConfidence(a, a, constantFlow(40, 30, 0, 0), {.epsilon = 1e-9f});
   EXPECT_GT(interiorMean(c, 0), 0.999);
   EXPECT_GT(interiorMean(nccConfidence(a, a, constantFlow(40, 30, 0, 0)), 0), 0.95);
+}
+
+TEST(FlowConfidence, FromAPreWarpedImageEqualsTheFlowForm) {
+  const image::Image a = texturedImage(64, 48, 3, 0, 0);
+  const image::Image b = texturedImage(64, 48, 3, 1.5f, -0.5f);
+  const image::Image f = constantFlow(64, 48, 1.5f, -0.5f);
+  const image::Image direct = nccConfidence(a, b, f);
+  const image::WarpResult w = image::warpImage(b, f);
+  const image::Image pre = nccConfidenceWarped(a, w.image, w.valid);
+  ASSERT_EQ(pre.valueCount(), direct.valueCount());
+  double maxDiff = 0.0;
+  for (std::size_t i = 0; i < pre.valueCount(); ++i) maxDiff = std::max(maxDiff, double(std::abs(pre.data()[i] - direct.data()[i])));
+  EXPECT_EQ(maxDiff, 0.0);
+  EXPECT_GT(interiorMean(pre, 8), 0.9);  // the true flow: high confidence
 }
 
 }  // namespace

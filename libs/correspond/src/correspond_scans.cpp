@@ -7,11 +7,20 @@
 #include "ira/core/check.h"
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
-#include "ira/image/filter.h"
+#include "ira/flow/fast_blur.h"
+#include "ira/image/resize.h"
 #include "ira/image/warp.h"
 
 namespace ira::correspond {
 namespace {
+
+// fn(i) for i in [0, n), in parallel chunks.
+template <class Fn>
+void forEachValue(std::size_t n, Fn&& fn) {
+  parallelForRange(0, n, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) fn(i);
+  });
+}
 
 // img *= [mask >= 0.5] per pixel (mask same size, 1 channel).
 void paintBlack(image::Image& img, const image::Image& mask) {
@@ -50,6 +59,17 @@ void checkScan(const ScanMaps& s, const char* which) {
   IRA_CHECK(s.mask.empty() || s.mask.channels() == 1, "correspondScans: masks must have 1 channel");
 }
 
+// Linear Rec. 709 luma of the first three channels.
+image::Image luma(const image::Image& img) {
+  image::Image out(img.width(), img.height(), 1);
+  const std::size_t c = std::size_t(img.channels());
+  forEachValue(out.pixelCount(), [&](std::size_t i) {
+    const float* p = img.data() + i * c;
+    out.data()[i] = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+  });
+  return out;
+}
+
 image::Image warpMap(const image::Image& map, const image::Image& d) {
   if (map.empty()) return {};
   return image::warpImage(map, d).image;
@@ -67,35 +87,107 @@ image::Image prepareFlowInput(image::Image img, const image::Image& mask, const 
   }
   const float scale = params.scaleSigmasWithSize ? float(std::max(img.width(), img.height())) / 1024.0f : 1.0f;
   if (params.sharpenAmount > 0.0f) {
-    img = image::sharpen(img, image::SharpenParams{params.sharpenAmount, params.sharpenSigma * scale});
+    // image::sharpen's unsharp mask, in + amount (in - G * in), with the OpenCV-backed blur.
+    const image::Image blurred = flow::fastGaussianBlur(img, params.sharpenSigma * scale);
+    const float amount = params.sharpenAmount;
+    forEachValue(img.valueCount(), [&](std::size_t i) {
+      img.data()[i] += amount * (img.data()[i] - blurred.data()[i]);
+    });
   }
   if (params.localNormalizeSigma > 0.0f) {
     const float sigma = params.localNormalizeSigma * scale;
-    const image::Image mean = image::gaussianBlur(img, sigma);
+    const image::Image mean = flow::fastGaussianBlur(img, sigma);
     image::Image detail = img;
-    for (std::size_t i = 0; i < detail.valueCount(); ++i) detail.data()[i] -= mean.data()[i];
-    image::Image energy = detail;
-    for (std::size_t i = 0; i < energy.valueCount(); ++i) energy.data()[i] *= energy.data()[i];
-    energy = image::gaussianBlur(energy, sigma);
-    for (std::size_t i = 0; i < img.valueCount(); ++i) {
+    image::Image energy(img.width(), img.height(), img.channels());
+    forEachValue(detail.valueCount(), [&](std::size_t i) {
+      detail.data()[i] -= mean.data()[i];
+      energy.data()[i] = detail.data()[i] * detail.data()[i];
+    });
+    energy = flow::fastGaussianBlur(energy, sigma);
+    forEachValue(img.valueCount(), [&](std::size_t i) {
       img.data()[i] = 0.5f + 0.15f * detail.data()[i] / std::sqrt(energy.data()[i] + 1e-4f);
-    }
+    });
   }
   return img;
 }
 
+// The size flows are computed at (flowMaxSize) and the factor from full-size pixels to it.
+struct FlowGrid {
+  int w = 0, h = 0;
+  float scale = 1.0f;
+  bool reduced() const { return scale != 1.0f; }
+};
+
+FlowGrid flowGrid(int w, int h, const CorrespondParams& params) {
+  FlowGrid g{w, h, 1.0f};
+  const int m = std::max(w, h);
+  if (params.flowMaxSize > 0 && m > params.flowMaxSize) {
+    g.scale = float(params.flowMaxSize) / float(m);
+    g.w = std::max(1, int(std::lround(float(w) * g.scale)));
+    g.h = std::max(1, int(std::lround(float(h) * g.scale)));
+  }
+  return g;
+}
+
+std::vector<Vec2f> scaled(const std::vector<Vec2f>& points, float s) {
+  std::vector<Vec2f> out = points;
+  for (Vec2f& p : out) p *= s;
+  return out;
+}
+
+image::Image shrink(const image::Image& img, const FlowGrid& g) {
+  return g.reduced() && !img.empty() ? image::resize(img, g.w, g.h) : img;
+}
+
+// mask x (1 - occlusion regions of the target landmarks) at the mask's size; the mask unchanged
+// when the fill is off. An empty mask counts as all valid.
+image::Image withOcclusions(const image::Image& mask, int w, int h, const LandmarkPairs& pairs, float scale,
+                            const CorrespondParams& params) {
+  if (!params.occlusionFill.enabled || pairs.ids.empty()) return mask;
+  LandmarkPairs scaledPairs = pairs;
+  for (Vec2f& p : scaledPairs.target) p *= scale;
+  const image::Image region = occlusionRegions(scaledPairs, w, h, params.occlusionFill);
+  image::Image out = mask.empty() ? image::Image(w, h, 1, 1.0f) : mask;
+  for (std::size_t i = 0; i < out.pixelCount(); ++i) {
+    if (region.data()[i] > 0.5f) out.data()[i] = 0.0f;
+  }
+  return out;
+}
+
 }  // namespace
+
+image::Image prepareTargetFlowInput(const ScanMaps& target, const LandmarkPairs& pairs, const CorrespondParams& params) {
+  const FlowGrid g = flowGrid(target.albedo.width(), target.albedo.height(), params);
+  const image::Image mask = withOcclusions(shrink(target.mask, g), g.w, g.h, pairs, g.scale, params);
+  return prepareFlowInput(shrink(target.albedo, g), mask, scaled(pairs.target, g.scale), pairs, params);
+}
 
 Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMaps& target, const LandmarkPairs& pairs,
                                            const CorrespondParams& params) {
+  checkScan(target, "target");
+  const Timer timer;
+  const image::Image targetInput = params.useFlow ? prepareTargetFlowInput(target, pairs, params) : image::Image();
+  const double prepare = timer.seconds();
+  IRA_TRY_ASSIGN(CorrespondResult result, correspondScans(source, target, pairs, params, targetInput));
+  result.timings.flowInputs += prepare;
+  result.seconds += prepare;
+  return result;
+}
+
+Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMaps& target, const LandmarkPairs& pairs,
+                                           const CorrespondParams& params, const image::Image& targetInput) {
   const Timer timer;
   checkScan(source, "source");
   checkScan(target, "target");
   IRA_CHECK(source.albedo.channels() == target.albedo.channels(),
             "correspondScans: source and target albedo need the same channel count");
   const int w = target.albedo.width(), h = target.albedo.height();
+  const FlowGrid grid = flowGrid(w, h, params);
+  IRA_CHECK(!params.useFlow || (targetInput.width() == grid.w && targetInput.height() == grid.h),
+            "correspondScans: the prepared target flow input must have the flow size (prepareTargetFlowInput)");
 
   CorrespondResult result;
+  Timer step;
   // Step 1 (notes: "Delaunay triangulation ... affine triangles ... pre-warp").
   if (params.usePrewarp) {
     result.prewarp = piecewiseAffineDisplacement(pairs, w, h, params.prewarp);
@@ -103,60 +195,92 @@ Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMap
     result.prewarp = image::Image(w, h, 2);
     result.prewarp.setChannelNames({"u", "v"});
   }
+  result.timings.prewarp = step.seconds();
 
   // Step 2 (notes: flow between the pre-warped source diffuse and the target diffuse, with black
   // masks around occlusions and pinned points as small black dots, on over-sharpened textures).
   IRA_CHECK(params.flowPasses >= 1, "correspondScans: flowPasses must be >= 1");
   result.displacement = result.prewarp;
   result.flow = image::Image(w, h, 2);
-  const image::Image targetInput = params.useFlow ? prepareFlowInput(target.albedo, target.mask, pairs.target, pairs, params)
-                                                  : image::Image();
   for (int pass = 0; params.useFlow && pass < params.flowPasses; ++pass) {
+    step.restart();
     // The source seen through the displacement so far; the pre-warp maps target landmark t_i onto
     // source landmark s_i (a triangulation vertex), so pinned points lie at t_i as well.
     image::Image pre = image::warpImage(source.albedo, result.displacement).image;
     const image::Image preMask = source.mask.empty() ? image::Image() : image::warpImage(source.mask, result.displacement).image;
     const std::vector<Vec2f>& pins = params.usePrewarp || pass > 0 ? pairs.target : pairs.source;
-    pre = prepareFlowInput(pre, preMask, pins, pairs, params);
+    const image::Image flowMask = withOcclusions(shrink(preMask, grid), grid.w, grid.h, pairs, grid.scale, params);
+    pre = prepareFlowInput(shrink(pre, grid), flowMask, scaled(pins, grid.scale), pairs, params);
+    result.timings.flowInputs += step.seconds();
+    step.restart();
     // f on target pixels: target p matches the warped source at p + f(p).
     IRA_TRY_ASSIGN(image::Image f, flow::computeFlow(targetInput, pre, params.flow));
+    if (grid.reduced()) {  // back to full-size pixels: bilinear upsampling, vectors / scale
+      f = image::resize(f, w, h, image::Interpolation::kBilinear);
+      const float inv = 1.0f / grid.scale;
+      forEachValue(f.valueCount(), [&](std::size_t i) { f.data()[i] *= inv; });
+    }
+    result.timings.flow += step.seconds();
     result.displacement = image::composeDisplacements(result.displacement, f);
     if (pass == 0) result.flow = std::move(f);
+  }
+  if (params.useFlow && params.occlusionFill.enabled && params.occlusionFill.fill && !pairs.ids.empty()) {
+    // Inside the occlusion regions the flow saw black in both inputs: the residual over the
+    // pre-warp there is interpolated from the region's border (occlusion_fill.h).
+    const image::Image region = occlusionRegions(pairs, w, h, params.occlusionFill);
+    image::Image residual = result.displacement;
+    forEachValue(residual.valueCount(), [&](std::size_t i) { residual.data()[i] -= result.prewarp.data()[i]; });
+    membraneFill(residual, region);
+    forEachValue(residual.valueCount(), [&](std::size_t i) {
+      result.displacement.data()[i] = result.prewarp.data()[i] + residual.data()[i];
+    });
   }
   result.flow.setChannelNames({"u", "v"});
   result.displacement.setChannelNames({"u", "v"});
 
+  step.restart();
   const image::Image& dd = result.displacement;
-  result.warped.albedo = warpMap(source.albedo, dd);
-  result.warped.specular = warpMap(source.specular, dd);
-  result.warped.position = warpMap(source.position, dd);
-  result.warped.normal = warpMap(source.normal, dd);
+  const image::WarpResult albedo = image::warpImage(source.albedo, dd);
+  result.warped.albedo = albedo.image;
+  if (params.warpAllMaps) {
+    result.warped.specular = warpMap(source.specular, dd);
+    result.warped.position = warpMap(source.position, dd);
+    result.warped.normal = warpMap(source.normal, dd);
+  }
   if (!result.warped.normal.empty() && result.warped.normal.channels() >= 3) {
     image::Image& n = result.warped.normal;
     const std::size_t nc = std::size_t(n.channels());
-    for (std::size_t i = 0; i < n.pixelCount(); ++i) {
+    forEachValue(n.pixelCount(), [&](std::size_t i) {
       float* v = n.data() + i * nc;
       const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       if (len > 1e-8f) for (int c = 0; c < 3; ++c) v[c] /= len;
-    }
+    });
   }
   {
     const image::WarpResult m = source.mask.empty() ? image::warpImage(image::Image(source.albedo.width(),
                                                                                     source.albedo.height(), 1, 1.0f), dd)
                                                     : image::warpImage(source.mask, dd);
     result.warped.mask = image::Image(w, h, 1);
-    for (std::size_t i = 0; i < result.warped.mask.pixelCount(); ++i) {
+    forEachValue(result.warped.mask.pixelCount(), [&](std::size_t i) {
       result.warped.mask.data()[i] = (m.image.data()[i] >= 0.5f && m.valid.data()[i] > 0.5f) ? 1.0f : 0.0f;
-    }
+    });
   }
 
   const int channels = target.albedo.channels();
   result.difference = image::Image(w, h, channels);
   result.difference.setChannelNames(target.albedo.channelNames());
-  for (std::size_t i = 0; i < result.difference.valueCount(); ++i) {
+  forEachValue(result.difference.valueCount(), [&](std::size_t i) {
     result.difference.data()[i] = std::abs(result.warped.albedo.data()[i] - target.albedo.data()[i]);
+  });
+  result.timings.warp = step.seconds();
+  step.restart();
+  if (params.computeConfidence && params.greyConfidence && channels >= 3) {
+    const image::Image ta = luma(target.albedo), wa = luma(albedo.image);
+    result.confidence = flow::nccConfidenceWarped(ta, wa, albedo.valid, params.confidence);
+  } else if (params.computeConfidence) {
+    result.confidence = flow::nccConfidenceWarped(target.albedo, albedo.image, albedo.valid, params.confidence);
   }
-  result.confidence = flow::nccConfidence(target.albedo, source.albedo, dd, params.confidence);
+  result.timings.confidence = step.seconds();
   result.seconds = timer.seconds();
   return result;
 }

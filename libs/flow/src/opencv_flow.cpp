@@ -64,7 +64,7 @@ cv::Ptr<cv::DenseOpticalFlow> makeFlow(const FlowParams& params) {
     case FlowMethod::kDisVariational: {
       cv::Ptr<cv::DISOpticalFlow> dis =
           cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
-      dis->setFinestScale(0);
+      dis->setFinestScale(std::max(0, params.disFinestScale));
       dis->setUseSpatialPropagation(true);
       dis->setVariationalRefinementIterations(params.disVariationalIterations);
       dis->setVariationalRefinementAlpha(params.disVariationalAlpha);

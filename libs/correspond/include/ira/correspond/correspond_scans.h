@@ -21,6 +21,7 @@
 #include "ira/core/error.h"
 #include "ira/correspond/delaunay_warp.h"
 #include "ira/correspond/landmarks.h"
+#include "ira/correspond/occlusion_fill.h"
 #include "ira/face/scan_distortion.h"
 #include "ira/flow/compute_flow.h"
 #include "ira/flow/flow_confidence.h"
@@ -64,12 +65,28 @@ struct CorrespondParams {
   // albedo warped by the displacement so far (prepared like pass 1: masks, pins, sharpening) and
   // composes it: D <- composeDisplacements(D, f_k).
   int flowPasses = 2;
+  // > 0: the flows are computed on the flow inputs resized to at most this many pixels along the
+  // longer side and upsampled (bilinear, vectors scaled) before composing: how a 4096^2 scan keeps
+  // the 2-minute budget (bench/correspond) and the defaults tuned at 1024-2048 px. The
+  // displacement, the warps and the outputs stay full size. 0 = flows at full size. Measured on
+  // ICT jawOpen at 4096 px: 2048 -> 79 s, warp error mean 1.09 texels; 0 -> 265 s, 1.70.
+  int flowMaxSize = 2048;
   int pinRadius = 2;              // pixels: pinned landmarks become black discs of this radius
   bool usePrewarp = true;         // false: no landmark pre-warp (zero displacement), flow alone
   bool useFlow = true;            // false: the pre-warp alone (landmarks only)
   bool paintMasks = true;         // paint texels with mask < 0.5 black in both flow inputs
   bool rasterisePins = true;      // draw pinned landmarks as black dots in both flow inputs
   flow::ConfidenceParams confidence;  // NCC of the result (flow_confidence.h)
+  // false: only the albedo and the mask are warped (specular, normal, position stay empty in the
+  // result): the interactive preview, which shows albedo, difference and confidence only.
+  bool warpAllMaps = true;
+  // Masks around the mouth interior and the nostrils from the landmarks (occlusion_fill.h):
+  // painted black in both flow inputs, and the flow residual inside replaced by a membrane fill.
+  OcclusionFillParams occlusionFill;
+  bool computeConfidence = true;  // false: result.confidence stays empty
+  // true: the NCC confidence of the linear Rec. 709 luma of both albedos (one channel, ~3x
+  // cheaper) instead of all channels stacked; the preview's choice.
+  bool greyConfidence = false;
 };
 
 // One scan as UV-space images of one size W x H (DESIGN.md section 3). Only albedo is required;
@@ -94,6 +111,12 @@ struct CorrespondResult {
   image::Image difference;  // W x H x C: |warped albedo - target albedo| per channel
   image::Image confidence;  // W x H x 1 in [0, 1]: NCC of target albedo vs warped source albedo
   double seconds = 0.0;     // wall time of correspondScans
+  // Where the time went (seconds, wall): pre-warp displacement, flow inputs (masks, pins,
+  // sharpening, normalisation, the warps of the source between passes), the flow backend, the final
+  // warps of every map (and the difference), the NCC confidence.
+  struct Timings {
+    double prewarp = 0, flowInputs = 0, flow = 0, warp = 0, confidence = 0;
+  } timings;
 };
 
 // Warps source into target's layout (steps 1-3 above):
@@ -111,6 +134,17 @@ struct CorrespondResult {
 // Errors: the flow backend's (e.g. unsupported channel counts).
 Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMaps& target, const LandmarkPairs& pairs,
                                            const CorrespondParams& params = {});
+
+// The same with the target's flow input prepared once (prepareTargetFlowInput with the same
+// target, pairs' pinned target positions and params): what the interactive tool reuses between
+// Updates while only source landmarks move. Contract: targetFlowInput has the flow size (the
+// target's, or reduced by flowMaxSize), as prepareTargetFlowInput makes it.
+Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMaps& target, const LandmarkPairs& pairs,
+                                           const CorrespondParams& params, const image::Image& targetFlowInput);
+
+// Step 2's target input: target albedo with its mask painted black, pinned pairs' target positions
+// as black dots, over-sharpened and contrast-normalised (as correspondScans does internally).
+image::Image prepareTargetFlowInput(const ScanMaps& target, const LandmarkPairs& pairs, const CorrespondParams& params);
 
 // Error of a correspondence against ground truth, in texels (pixels of the source image).
 struct WarpError {

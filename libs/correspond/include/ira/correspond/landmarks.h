@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "ira/core/error.h"
 #include "ira/core/math.h"
 
@@ -30,6 +32,7 @@ struct LandmarkPairs {
   std::vector<Vec2f> source;  // pixels in the source scan's image
   std::vector<Vec2f> target;  // pixels in the target scan's image
   std::vector<bool> pinned;   // pinned in either scan
+  std::vector<int> ids;       // the landmark id of each pair (pairLandmarks fills it; may be empty)
 };
 
 // Reads the "landmarks" array of a scan's landmarks.json (face/synthetic_scan.h ON-DISK FORMAT):
@@ -39,6 +42,17 @@ struct LandmarkPairs {
 // Errors (naming the file and the field, e.g. "landmarks[3].pixel"): missing file, syntax
 // error, version other than 1, missing or mistyped members, non-finite coordinates, duplicate ids.
 Expected<std::vector<Landmark>> readLandmarksJson(const std::filesystem::path& path);
+
+// The same from a parsed JSON object (e.g. inside an ira-view correspond session); errors name
+// the field but no file.
+Expected<std::vector<Landmark>> landmarksFromJson(const nlohmann::json& root);
+
+// {"version": 1, "image_size": [W, H], "landmarks": [{"index": id, "pixel": [x, y], "pinned": b}]}:
+// the format readLandmarksJson / landmarksFromJson read back (no "true_pixel": user points).
+nlohmann::json landmarksToJson(const std::vector<Landmark>& landmarks, int width, int height);
+
+// landmarksToJson written atomically (core/atomic_file.h). Errors: the write's.
+Status writeLandmarksJson(const std::filesystem::path& path, const std::vector<Landmark>& landmarks, int width, int height);
 
 // Pairs by id: one pair for every id present in both lists, in increasing id order; pinned =
 // source.pinned || target.pinned. Errors: duplicate ids in a list; fewer than 3 common ids

@@ -30,4 +30,10 @@ struct ConfidenceParams {
 image::Image nccConfidence(const image::Image& a, const image::Image& b, const image::Image& flow,
                            const ConfidenceParams& params = {});
 
+// The same from b already warped: warpedB = image::warpImage(b, flow).image and valid its
+// .valid mask (W x H x 1, > 0.5 = inside b), e.g. when the caller warped b anyway. Contract:
+// warpedB has a's size and channels; valid W x H x 1; radius >= 1.
+image::Image nccConfidenceWarped(const image::Image& a, const image::Image& warpedB, const image::Image& valid,
+                                 const ConfidenceParams& params = {});
+
 }  // namespace ira::flow

@@ -39,6 +39,10 @@ struct FlowParams {
   float disVariationalAlpha = 20.0f;
   float disVariationalDelta = 5.0f;
   float disVariationalGamma = 10.0f;
+  // kDisVariational: the finest pyramid scale DIS searches patches at (0 = full resolution, 1 =
+  // half, ...); the variational refinement still runs at every scale down to it and the result is
+  // upsampled. 0 is the "finest scale 0"; 1 is about 3x faster (correspond preview mode).
+  int disFinestScale = 0;
   // Before the 8-bit conversion: false = values are taken as display-range [0, 1] (clamped);
   // true = both images are jointly stretched so their common [min, max] maps to [0, 1] (for EXR
   // data in other ranges).
