@@ -23,11 +23,15 @@ endforeach()
 set_source_files_properties(${ira_view_backends} PROPERTIES COMPILE_OPTIONS "-w")
 
 file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-add_executable(ira-view ${sources} ${ira_view_backends})
+# The eyes of `ira render` scenes (apps/ira/scene_eyes.cpp) are shared with the viewer.
+add_executable(ira-view ${sources} "${CMAKE_CURRENT_SOURCE_DIR}/../ira/scene_eyes.cpp" ${ira_view_backends})
+target_include_directories(ira-view PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../ira")
 find_path(IRA_IMGUI_BACKEND_INCLUDE imgui_impl_vulkan.h PATHS /usr/include/imgui/backends
           "${IRA_IMGUI_BACKENDS_DIR}" NO_DEFAULT_PATH)
 target_include_directories(ira-view PRIVATE "${IRA_IMGUI_BACKEND_INCLUDE}")
 target_link_libraries(ira-view PRIVATE ira::core ira::image ira::mesh ira::face ira::render ira::rig
                                        glfw PkgConfig::IMGUI Vulkan::Vulkan CLI11::CLI11 ira_build_flags)
+target_link_libraries(ira-view PRIVATE ira::correspond)  # [CORR] ira-view correspond
+target_link_libraries(ira-view PRIVATE ira::bake)  # scene_eyes.cpp: caustics and reflection-occlusion bakes
 target_compile_definitions(ira-view PRIVATE IRA_DEFAULT_DATA_DIR="${IRA_DATA_DIR}")
 set_target_properties(ira-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -1,8 +1,10 @@
 // `ira-view`: the windowed viewer over ira::render (docs/viewer.md).
 //   ira-view SCENE.json | --ict | --mesh M.obj  [--size WxH] [--screenshot out.png --frames N]
-//            [--validation] [--data DIR]
+//            [--validation] [--data DIR] [--set KEY=VALUE ...]
 //   ira-view rig RIG.glb --source P.csv|OBJ-DIR|anim.glb [--face-region face|head|all]
 //            [--source-frames A:B] [--frame F] [same window options]
+//   ira-view correspond SOURCE TARGET | --session S.json  [--mesh M.obj] [--preview-size N]
+//            [--update] [--save-session] [same window options]   // [CORR]
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -11,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "correspond_app.h"  // [CORR]
 #include "rig_playback.h"
 #include "viewer_app.h"
 #include "viewer_scene.h"
@@ -74,6 +77,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   app.add_flag("--validation", options.validation, "Vulkan validation layers on both devices");
+  app.add_option("--set", options.settings,
+                 "KEY=VALUE panel edit before the first frame, e.g. skin.two_lobes=false, "
+                 "sss.enabled=false, transmittance.mode=single (repeatable; docs/viewer.md)");  // [SKIN]
 
   ira::view::RigViewOptions rigOptions;
   std::string sourceFrames = "all";
@@ -97,11 +103,31 @@ int main(int argc, char** argv) {
                    "CSV source: also apply the head rotation, as given to rig solve");
   bool play = false;
   rigCmd->add_flag("--play", play, "Play from the start also with --screenshot (default: paused then)");
+  // [CORR] begin: `ira-view correspond` (correspond_app.h)
+  std::optional<std::filesystem::path> corrSource, corrTarget, corrSession, corrMesh;
+  int corrPreviewSize = -1;
+  bool corrUpdate = false, corrSave = false;
+  CLI::App* corrCmd = app.add_subcommand(
+      "correspond", "Interactive scan correspondence (Vuvuzela): points, Update, blend, difference, confidence");
+  corrCmd->fallthrough();
+  corrCmd->add_option("source", corrSource, "Source (expression) scan folder");
+  corrCmd->add_option("target", corrTarget, "Target (neutral) scan folder");
+  corrCmd->add_option("--session", corrSession, "Session JSON: loaded when it exists, written by Save");
+  corrCmd->add_option("--mesh", corrMesh, "Artist mesh (OBJ, UVs in the target layout) for the 3D preview");
+  corrCmd->add_option("--preview-size", corrPreviewSize, "Preview resolution of Update, texels (0 = full)");
+  corrCmd->add_flag("--update", corrUpdate, "Run Update before the first frame");
+  corrCmd->add_flag("--save-session", corrSave, "Write the session file when the window closes");
+  // [CORR] end
   CLI11_PARSE(app, argc, argv);
 
   if (!parseSize(size, options.width, options.height)) {
     std::cerr << "ira-view: --size '" << size << "': expected WxH, e.g. 1280x800\n";
     return 1;
+  }
+  if (corrCmd->parsed()) {  // [CORR]
+    return ira::view::correspondMain(corrSource, corrTarget, corrSession, corrMesh, corrPreviewSize, corrUpdate,
+                                     corrSave, options.width, options.height, options.screenshot, options.frames,
+                                     options.validation);
   }
   if (rigCmd->parsed()) {
     if (scenePath || ict || meshPath) {

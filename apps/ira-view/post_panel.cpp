@@ -1,5 +1,7 @@
 #include "post_panel.h"
 
+#include <cstdint>
+
 #include <imgui.h>
 
 #include "ira/render/passes/bloom_pass.h"
@@ -25,12 +27,30 @@ void drawPostPanel(render::Renderer& renderer) {
   const char* edgeModes[] = {"luma", "colour", "depth"};
   if (ImGui::Combo("edges", &edges, edgeModes, 3)) s.edges = static_cast<render::SmaaEdgeMode>(edges);
   ImGui::SliderFloat("edge threshold", &s.threshold, 0.02f, 0.3f, "%.3f");
+  ImGui::SliderFloat("local contrast factor", &s.localContrast, 1.0f, 4.0f, "%.2f");
+  ImGui::SliderFloat("depth edge threshold", &s.depthThreshold, 0.01f, 0.5f, "%.3f");
+  ImGui::SliderInt("search steps", &s.searchSteps, 2, 32);
+  ImGui::Checkbox("corner detection", &s.cornerDetection);
+  ImGui::SliderFloat("corner rounding", &s.cornerRounding, 0.0f, 1.0f, "%.2f");
+  ImGui::Checkbox("antialias depth / velocity too", &s.antialiasData);
+  ImGui::SliderFloat("reprojection weight", &s.reprojectionWeight, 0.0f, 100.0f, "%.1f");
   ImGui::Checkbox("slow-pixel velocity weighting", &s.enhancedReprojection);
+  ImGui::SliderFloat("slow-pixel weight (per px of speed)", &s.enhancedWeight, 0.0f, 1.0f, "%.3f");
+  int history = s.historyFilter == render::SmaaHistoryFilter::kCatmullRom ? 1 : 0;
+  const char* historyModes[] = {"bilinear", "Catmull-Rom"};
+  if (ImGui::Combo("T2x history fetch", &history, historyModes, 2)) {
+    s.historyFilter = history == 1 ? render::SmaaHistoryFilter::kCatmullRom
+                                   : render::SmaaHistoryFilter::kBilinear;
+  }
+  if (ImGui::Button("reset T2x history")) smaa->resetHistory();
   if (auto* dof = dynamic_cast<render::DofPass*>(graph.find("dof"))) {
     render::DofParams& d = dof->params();
     ImGui::SliderFloat("focal length (mm)", &d.focalLengthMm, 10.0f, 200.0f, "%.0f");
     ImGui::SliderFloat("f-stop", &d.fStop, 0.7f, 22.0f, "%.1f");
     ImGui::SliderFloat("focus (cm)", &d.focusDistanceCm, 5.0f, 500.0f, "%.1f");
+    ImGui::SliderFloat("sensor height (mm)", &d.sensorHeightMm, 4.0f, 60.0f, "%.1f");
+    ImGui::SliderFloat("max blur radius (px)", &d.maxRadiusPx, 1.0f, 64.0f, "%.1f");
+    ImGui::SliderInt("DoF taps", &d.taps, 1, 256);
   }
   if (auto* bloom = dynamic_cast<render::BloomPass*>(graph.find("bloom"))) {
     render::BloomParams& b = bloom->params();
@@ -40,6 +60,8 @@ void drawPostPanel(render::Renderer& renderer) {
   }
   if (auto* grain = dynamic_cast<render::GrainPass*>(graph.find("grain"))) {
     ImGui::SliderFloat("grain", &grain->params().intensity, 0.0f, 0.2f, "%.3f");
+    int seed = static_cast<int>(grain->params().seed);
+    if (ImGui::InputInt("grain seed", &seed)) grain->params().seed = static_cast<std::uint32_t>(seed);
   }
   int order = static_cast<int>(render::toneMapOrder(graph)) - 1;
   const char* orders[] = {"1: DoF, bloom, tone map, SMAA", "2: SMAA, DoF, bloom, tone map",

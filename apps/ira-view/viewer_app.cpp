@@ -18,6 +18,7 @@
 #include "present_context.h"
 #include "rig_playback.h"
 #include "skin_panel.h"  // [SKIN]
+#include "viewer_settings.h"  // [SKIN]
 #include "viewer_panel.h"
 
 namespace ira::view {
@@ -269,6 +270,7 @@ Status runViewer(ViewerScene scene, const ViewerOptions& options) {
   OrbitCamera orbit = initialOrbit;
   ViewerTimes times;
   PanelState panel;
+  const render::Renderer* scripted = nullptr;  // [SKIN] the renderer --set was applied to
   const std::string deviceName = ctx->deviceName();
   Status result;
   auto frameStart = Clock::now();
@@ -287,6 +289,10 @@ Status runViewer(ViewerScene scene, const ViewerOptions& options) {
       IRA_TRY(makeSized(*ctx, *pc, scene, pc->extent(), sized));
     }
     render::Renderer& renderer = *sized.renderer;
+    if (&renderer != scripted) {  // [SKIN] --set edits, as the panel would make them
+      IRA_TRY(applyViewerSettings(renderer, options.settings));
+      scripted = &renderer;
+    }
 
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();

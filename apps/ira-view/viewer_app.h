@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "ira/core/error.h"
 #include "viewer_scene.h"
@@ -16,6 +18,9 @@ struct ViewerOptions {
   std::optional<std::filesystem::path> screenshot;
   int frames = 5;  // >= 1; with screenshot only
   bool validation = false;  // VK_LAYER_KHRONOS_validation on both devices
+  // [SKIN] "KEY=VALUE" panel edits applied to every renderer the viewer creates, before its first
+  // frame (viewer_settings.h; `--set`).
+  std::vector<std::string> settings;
 };
 
 // Opens the window and runs until it is closed (or the screenshot is written). Errors: no display

@@ -11,6 +11,7 @@
 #include "sss_panel.h"  // [SSS]
 #include "post_panel.h"  // [POST]
 #include "skin_panel.h"  // [SKIN]
+#include "eye_panel.h"  // [EYES]
 
 namespace ira::view {
 namespace {
@@ -171,6 +172,7 @@ void drawPanel(const std::string& deviceName, ViewerScene& scene, OrbitCamera& o
   drawSssPanel(renderer);  // [SSS] sss_panel.h
   drawPostPanel(renderer);  // [POST] post_panel.h
   drawSkinPanel(renderer);  // [SKIN] skin_panel.h
+  drawEyePanel(renderer);  // [EYES] eye_panel.h
   drawLights(scene);
   drawCamera(orbit, state);
   ImGui::PopItemWidth();

@@ -5,12 +5,14 @@
 #include <cmath>
 
 #include "ira/face/ict_facekit.h"
+#include "ira/face/part_faces_mesh.h"
 #include "ira/image/image_io.h"
 #include "ira/mesh/gltf_io.h"
 #include "ira/mesh/obj_io.h"
 #include "ira/render/passes/sss_pass.h"  // [SSS]
 #include "ira/render/shading/light_evaluation.h"
 #include "ira/render/shading/tone_map.h"
+#include "scene_eyes.h"  // apps/ira: the eyes of `ira render` scenes
 
 namespace ira::view {
 namespace {
@@ -96,13 +98,24 @@ Status ViewerScene::upload(render::Renderer& renderer) const {
   if (auto* sssPass = dynamic_cast<render::SssPass*>(renderer.passes().find("sss"))) {  // [SSS]
     sssPass->params() = sss;
   }
+  for (const ViewerEyes& e : eyes) {
+    IRA_TRY(cli::setupSceneEyes(renderer.context(), renderer, *e.kit, e.kit->neutral.positions, e.transform,
+                                e.settings));
+  }
   return {};
 }
 
 std::vector<render::gpu::GpuLight> ViewerScene::gpuLights() const {
   std::vector<render::gpu::GpuLight> out;
+  std::uint32_t shadowMaps = 0;  // [SKIN] maps 0, 1 for "shadow" spot/directional lights
   for (const ViewerLight& light : lights) {
-    if (light.enabled && out.size() < render::gpu::kMaxLights) out.push_back(light.gpuLight());
+    if (light.enabled && out.size() < render::gpu::kMaxLights) {
+      out.push_back(light.gpuLight());
+      if (light.shadow && light.type != render::LightType::kPoint &&
+          shadowMaps < render::gpu::kMaxShadowMaps) {
+        out.back().spotShadow.z = float(shadowMaps++);
+      }
+    }
   }
   return out;
 }
@@ -148,13 +161,45 @@ Expected<ViewerScene> fileScene(const std::filesystem::path& scenePath,
     m.name = sm.name;
     m.transform = sm.transform.matrix();
     m.visible = sm.visible;
+    std::vector<ViewerMesh> eyeShells;  // ICT eyeballs with an eye material, drawn as shells
     if (sm.source == render::MeshSource::kFile) {
       IRA_TRY_ASSIGN(m.mesh, readMeshFile(sm.file));
     } else if (sm.source == render::MeshSource::kIctFaceKit) {
       face::IctLoadOptions load;
       load.identities = false;
       IRA_TRY_ASSIGN(face::FaceModel kit, face::loadIctFaceKit(sm.file, load));
-      m.mesh = std::move(kit.neutral);
+      // Eyeballs whose material is an eye material go to the "eyes" pass as their shells; the
+      // rest of the listed parts (all parts when none are listed) stay one mesh.
+      std::vector<std::string_view> rest;
+      for (const face::GeometryPart& part : kit.parts) {
+        if (!sm.parts.empty() && std::find(sm.parts.begin(), sm.parts.end(), part.name) == sm.parts.end()) continue;
+        const auto override = sm.partMaterials.find(part.name);
+        const render::SceneMaterial* partMaterial =
+            file.material(override != sm.partMaterials.end() ? override->second : sm.material);
+        const std::string shell = cli::eyeShellPart(part.name);
+        if (partMaterial != nullptr && partMaterial->type == render::MaterialType::kEye && !shell.empty()) {
+          ViewerMesh eye;
+          eye.name = sm.name + " " + shell;
+          eye.transform = sm.transform.matrix();
+          eye.visible = sm.visible;
+          eye.mesh = face::partFacesMesh(kit, {std::string_view(shell)});
+          eye.material.albedo = partMaterial->albedo;
+          eye.material.f0 = partMaterial->reflectance;
+          eye.material.gloss = partMaterial->gloss;
+          eye.material.castsShadow = partMaterial->castsShadow;
+          eye.material.eye = cli::eyeIndexOfPart(part.name);
+          eyeShells.push_back(std::move(eye));
+        } else if (!part.name.starts_with("Eye occlusion") && !part.name.starts_with("Eye blend")) {
+          rest.push_back(part.name);
+        }
+      }
+      if (eyeShells.empty()) {
+        m.mesh = std::move(kit.neutral);
+      } else {
+        m.mesh = face::partFacesMesh(kit, rest);
+        scene.eyes.push_back({std::make_shared<const face::FaceModel>(std::move(kit)), sm.transform.matrix(),
+                              file.settings.eyes});
+      }
     } else {
       return Error::unsupported("mesh '" + sm.name +
                                 "': source 'synthetic-subject' is not shown by ira-view yet")
@@ -167,6 +212,11 @@ Expected<ViewerScene> fileScene(const std::filesystem::path& scenePath,
       m.material.gloss = mat->gloss;
       m.material.specularScale = mat->specularScale;
       m.material.sssStrength = mat->sssStrength;  // [SSS]
+      m.material.transmittanceColor = mat->transmittanceColor;  // [SKIN] the panel's switches act
+      m.material.castsShadow = mat->castsShadow;                // on these as in `ira render`
+      m.material.microstructureStrength = mat->microstructureStrength;
+      m.material.microstructureFrequency = mat->microstructureFrequency;
+      m.material.cavityStrength = mat->cavityStrength;
       if (!mat->albedoMap.empty()) {
         IRA_TRY_ASSIGN(image::Image map, image::loadImage(mat->albedoMap));
         m.maps.push_back(std::make_shared<image::Image>(std::move(map)));
@@ -181,6 +231,7 @@ Expected<ViewerScene> fileScene(const std::filesystem::path& scenePath,
       }
     }
     scene.meshes.push_back(std::move(m));
+    for (ViewerMesh& eye : eyeShells) scene.meshes.push_back(std::move(eye));
   }
   for (const render::SceneLight& sl : file.lights) {
     ViewerLight light;
@@ -194,6 +245,7 @@ Expected<ViewerScene> fileScene(const std::filesystem::path& scenePath,
     light.outerAngleDeg = sl.outerAngleDeg;
     light.rangeCm = sl.rangeCm;
     light.radiusCm = sl.radiusCm;
+    light.shadow = sl.shadow;  // [SKIN]
     scene.lights.push_back(light);
   }
   scene.camera.position = file.camera.position();

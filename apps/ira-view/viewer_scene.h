@@ -14,7 +14,9 @@
 #include "ira/core/math.h"
 #include "ira/image/image.h"
 #include "ira/mesh/mesh.h"
+#include "ira/face/face_model.h"
 #include "ira/render/camera.h"
+#include "ira/render/eye_settings.h"
 #include "ira/render/material.h"
 #include "ira/render/renderer.h"
 #include "ira/render/scene.h"
@@ -22,6 +24,15 @@
 namespace ira::view {
 
 class RigPlayback;  // rig_playback.h
+
+// The eyes of an ICT-FaceKit head whose scene gives its eyeballs an eye material: the eyeballs'
+// shells are ViewerMeshes with Material::eye set, and upload() configures the renderer's "eyes"
+// pass for them (apps/ira/scene_eyes.h, as `ira render` does), so the eye panel acts on them.
+struct ViewerEyes {
+  std::shared_ptr<const face::FaceModel> kit;
+  Affine3f transform = Affine3f::Identity();
+  render::EyeSettings settings;  // the scene's settings.eyes
+};
 
 // One light as the panel edits it. Intensity: lux (directional) or candela (point, spot).
 struct ViewerLight {
@@ -34,6 +45,7 @@ struct ViewerLight {
   float innerAngleDeg = 20.0f, outerAngleDeg = 30.0f;
   float rangeCm = 0.0f, radiusCm = 2.0f;
   bool enabled = true;
+  bool shadow = false;  // [SKIN] scene "shadow": a shadow map (and transmittance), as `ira render`
 
   Vec3f direction() const;
   void setDirection(const Vec3f& unitDirection);
@@ -60,9 +72,11 @@ struct ViewerScene {
   render::SssParams sss;  // [SSS] the "sss" pass's parameters (scene settings.sss)
   // `ira-view rig`: the playback that poses meshes 0-2 every frame (null for other scenes).
   std::shared_ptr<RigPlayback> rig;
+  std::vector<ViewerEyes> eyes;  // one per ICT head with eyes drawn by the "eyes" pass
 
   AlignedBox3f bounds() const;
-  // Adds every mesh to `renderer` and applies `passes`. Errors: from Renderer::addMesh.
+  // Adds every mesh to `renderer`, applies `passes` and sets up `eyes` (the caustics and
+  // reflection-occlusion bakes: ~2 s per head). Errors: from Renderer::addMesh, setupSceneEyes.
   Status upload(render::Renderer& renderer) const;
   // The frame's lights (enabled ones, at most gpu::kMaxLights).
   std::vector<render::gpu::GpuLight> gpuLights() const;

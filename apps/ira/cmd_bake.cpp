@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cmd_bake_caustics.h"  // [EYES] ira bake caustics
 #include "commands.h"
 #include "ira/bake/ambient_occlusion.h"
 #include "ira/bake/color_bleed_ao.h"
@@ -308,10 +309,13 @@ void addBakeCommand(CLI::App& app) {
       "vertex (.csv)");
   cmd->add_option("what", o.what, "ao, bent, thickness, colorbleed or sh4 (per vertex, .csv)")
       ->required()
-      ->check(CLI::IsMember({"ao", "bent", "thickness", "colorbleed", "sh4"}));
-  cmd->add_option("mesh", o.mesh, "Input mesh (OBJ, glTF/GLB; centimetres)")
+      ->check(CLI::IsMember({"ao", "bent", "thickness", "colorbleed", "sh4",
+                             "caustics"}));  // [EYES] caustics: cmd_bake_caustics.cpp
+  cmd->add_option("mesh", o.mesh,
+                  "Input mesh (OBJ, glTF/GLB; centimetres); caustics: an ICT-FaceKit folder or "
+                  "'analytic'")  // [EYES]
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingPath | CLI::IsMember({"analytic"}));  // [EYES] folders for caustics
   cmd->add_option("--out,-o", o.out,
                   "Output: an image (.exr, .png, .tif) per texel of the UV layout, or .csv per "
                   "vertex")
@@ -339,8 +343,12 @@ void addBakeCommand(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--passes", o.passes, "colorbleed: bounce passes (default 3)");
   cmd->add_option("--cone", o.cone, "thickness: cone half-angle, radians (default 0.5)");
-  cmd->callback([] {
-    const Status status = runBake(o);
+  addBakeCausticsOptions(*cmd);  // [EYES]
+  cmd->callback([cmd] {
+    const Status status = o.what == "caustics"  // [EYES]
+                              ? runBakeCaustics(o.mesh, o.out,
+                                                cmd->count("--size") > 0 ? o.size : std::string())
+                              : runBake(o);
     exitCode() = status ? 0 : reportError("bake", status.error());
   });
 }

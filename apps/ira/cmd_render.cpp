@@ -21,11 +21,13 @@
 #include "data_locator.h"
 #include "render_scene.h"
 #include "scene_eyes.h"
+#include "scene_ambient_sss.h"  // [SKIN]
 #include "ira/face/ict_facekit.h"
 #include "ira/face/part_faces_mesh.h"
 #include "ira/image/image_io.h"
 #include "ira/render/deform/gpu_blendshapes.h"
 #include "ira/render/deform/gpu_mesh_deformer.h"
+#include "ira/render/deform/gpu_stress_deformer.h"  // [STRESS]
 #include "ira/face/performance_csv.h"
 #include "ira/face/performance_pose.h"
 #include "ira/face/skin_maps.h"
@@ -35,6 +37,7 @@
 #include "ira/render/environment_probe.h"
 #include "ira/render/passes/sss_pass.h"  // [SSS]
 #include "ira/render/passes/ssao_pass.h"  // [SKIN]
+#include "ira/render/passes/shadow_pass.h"  // [SKIN] settings.transmittance
 #include "ira/render/renderer.h"
 #include "ira/render/scene.h"
 #include "ira/render/shading/tone_map.h"
@@ -43,6 +46,7 @@
 #include "mesh_file.h"
 #include "report.h"
 #include "render_post_options.h"  // [POST]
+#include "scene_stress.h"  // [STRESS]
 
 namespace ira::cli {
 namespace {
@@ -112,6 +116,10 @@ struct LoadedMaterial {
   render::Material material;
   image::Image albedo, normal, specGloss;
   image::Image occlusion, bentNormal;  // [SKIN] R: AO, G: cavity; tangent-space bent normals
+  // [SKIN] ambient SSS: the scene material (alive during runScene) and, per drawn mesh, its SH4
+  const render::SceneMaterial* scene = nullptr;
+  std::vector<std::array<float, 4>> shTransmittance;
+  SceneStressMaps stress;  // [STRESS] scene_stress.h
 };
 
 Expected<LoadedMaterial> loadMaterial(const render::SceneMaterial& scene) {
@@ -125,6 +133,9 @@ Expected<LoadedMaterial> loadMaterial(const render::SceneMaterial& scene) {
   out.material.microstructureStrength = scene.microstructureStrength;
   out.material.microstructureFrequency = scene.microstructureFrequency;
   out.material.cavityStrength = scene.cavityStrength;
+  out.material.ambientSssStrength = scene.ambientSssStrength;  // [SKIN] scene_ambient_sss.h
+  IRA_TRY_ASSIGN(out.stress, loadSceneStressMaps(scene));  // [STRESS] stress_maps (scene_stress.h)
+  out.scene = &scene;
   if (!scene.aoMap.empty() || !scene.cavityMap.empty()) {
     image::Image ao, cavity;
     if (!scene.aoMap.empty()) {
@@ -195,6 +206,8 @@ render::Material materialView(const LoadedMaterial& loaded) {
   m.specGlossMap = loaded.specGloss.empty() ? nullptr : &loaded.specGloss;
   m.occlusionMap = loaded.occlusion.empty() ? nullptr : &loaded.occlusion;       // [SKIN]
   m.bentNormalMap = loaded.bentNormal.empty() ? nullptr : &loaded.bentNormal;    // [SKIN]
+  m.shTransmittance = loaded.shTransmittance;                                    // [SKIN]
+  if (loaded.scene) applySceneStress(*loaded.scene, loaded.stress, m);            // [STRESS]
   return m;
 }
 
@@ -267,9 +280,13 @@ Status runScene(const RenderOptions& options) {
     ssao->params() = scene.settings.ssao;
     ssao->setEnabled(scene.settings.passes.ssao);
   }
-  IRA_TRY(applyScenePost(renderer->passes(), scene, options.post));  // [POST]
-
+  if (auto* shadows = dynamic_cast<render::ShadowPass*>(renderer->passes().find("shadows"))) {  // [SKIN]
+    shadows->params().transmittance.mode = scene.settings.transmittanceMode;
+    shadows->params().transmittance.sampleCount = scene.settings.transmittanceSamples;
+  }
   IRA_TRY_ASSIGN(const FrameSpec frames, parseFrames(options.frames));
+  IRA_TRY(applyScenePost(renderer->passes(), scene, options.post,  // [POST]
+                         frames.range ? frames.last - frames.first + 1 : frames.count));
   std::vector<std::unique_ptr<LoadedMaterial>> materials;  // alive until addMesh returns
   std::size_t triangles = 0;
   // The ICT rig of a scene with a performance: one GpuBlendshapes feeding a deformer per part.
@@ -280,12 +297,18 @@ Status runScene(const RenderOptions& options) {
     Affine3f transform = Affine3f::Identity();
     std::unique_ptr<render::GpuBlendshapes> shapes;
     std::vector<std::unique_ptr<render::GpuMeshDeformer>> deformers;
+    std::vector<bool> stressed;  // [STRESS] per instance: its material has stress maps
+    std::vector<std::unique_ptr<render::GpuStressDeformer>> stress;  // [STRESS]
     std::vector<std::uint32_t> instances;
     bool eyes = false;  // eyeballs drawn by the "eyes" pass (scene_eyes.h)
+    std::vector<std::unique_ptr<render::TearFilmBlend>> tearFilms;  // [EYES] static scenes' wetness
   };
   std::vector<std::unique_ptr<Rig>> rigs;
   auto addInstance = [&](const mesh::Mesh& mesh, std::unique_ptr<LoadedMaterial> material,
                          const Affine3f& transform) -> Expected<std::uint32_t> {
+    if (material->scene) {  // [SKIN] ambient SSS from SH: read or bake per drawn mesh
+      IRA_TRY_ASSIGN(material->shTransmittance, sceneShTransmittance(*material->scene, mesh));
+    }
     IRA_TRY_ASSIGN(const std::uint32_t index,
                    renderer->addMesh(mesh, materialView(*material), transform));
     triangles += renderer->gpuMesh(index).indexCount / 3;
@@ -350,10 +373,16 @@ Status runScene(const RenderOptions& options) {
                        addInstance(face::partFacesMesh(kit, {drawn}), std::move(material),
                                    rig->transform));
         rig->instances.push_back(index);
+        rig->stressed.push_back(!sceneMaterial->stressMaps.empty());  // [STRESS]
         drawnParts.push_back(drawn);
       }
       if (rig->eyes) {
-        IRA_TRY(setupSceneEyes(*ctx, *renderer, kit, kit.neutral.positions, rig->transform));
+        IRA_TRY(setupSceneEyes(*ctx, *renderer, kit, kit.neutral.positions, rig->transform,
+                               scene.settings.eyes));  // [EYES] settings.eyes
+      }
+      if (rig->eyes && !(frames.range && !sceneMesh.performance.empty())) {  // [EYES] tear-film wetness
+        IRA_TRY_ASSIGN(rig->tearFilms, setupSceneTearFilms(*ctx, *renderer, kit, drawnParts, rig->instances,
+                                                           scene.settings.eyes.wetness));
       }
       if (frames.range && !sceneMesh.performance.empty()) {
         IRA_TRY_ASSIGN(rig->performance, face::readPerformanceCsv(sceneMesh.performance));
@@ -367,11 +396,18 @@ Status runScene(const RenderOptions& options) {
                              *ctx, face::partFacesMesh(kit, {drawnParts[i]}),
                              renderer->gpuMesh(rig->instances[i])));
           rig->deformers.push_back(std::move(deformer));
+          if (rig->stressed[i]) {  // [STRESS] vertex stress of the deformed part every frame
+            IRA_TRY_ASSIGN(auto stress, render::GpuStressDeformer::create(
+                                            *ctx, face::partFacesMesh(kit, {drawnParts[i]}),
+                                            renderer->stressBuffer(rig->instances[i])));
+            rig->stress.push_back(std::move(stress));
+          }
         }
         Rig* r = rig.get();
         renderer->addComputeStep([r](VkCommandBuffer cmd) {
           r->shapes->record(cmd);
           for (auto& deformer : r->deformers) deformer->record(cmd, r->shapes->output());
+          for (auto& stress : r->stress) stress->record(cmd, r->shapes->output());  // [STRESS]
         });
       }
       rigs.push_back(std::move(rig));
@@ -464,7 +500,7 @@ Status runScene(const RenderOptions& options) {
         if (rig->eyes) {
           updateSceneEyes(*renderer, rig->subject.model,
                           posedEyePositions(rig->subject.model, weights),
-                          rig->transform * pose.head);
+                          rig->transform * pose.head, scene.settings.eyes);  // [EYES]
         }
       }
       IRA_TRY(renderer->render(input));

@@ -2,6 +2,9 @@
 
 namespace ira::cli {
 
+Status runStressStep(const DemoContext& context, DemoStepRecord& record);  // [STRESS] demo_step_stress.cpp
+Status runEyesStep(const DemoContext& context, DemoStepRecord& record);  // [EYES] demo_step_eyes.cpp
+
 std::filesystem::path DemoContext::asset(const std::string& relative) const {
   for (const Asset& a : assets) {
     if (a.relative == relative && a.present) return dataRoot / a.relative;
@@ -21,6 +24,8 @@ const std::vector<DemoStep>& demoSteps() {
       {"08-correspondence", "Scan correspondence (Vuvuzela): landmarks, Delaunay pre-warp, dense flow", runCorrespondStep},
       {"09-game-rig", "Animation compression: the performance as a 70-bone game rig (NNLS weights, rigid bones)", runGameRigStep},
       {"10-render", "Real-time rendering: skin, shadows, SSS, eyes and post effects in the notes' pass order", runRenderStep},
+      {"11-stress", "Stress-driven detail: rest, compression and stretch maps blended by GPU vertex stress", runStressStep},  // [STRESS]
+      {"12-eyes", "The eyes in close-up: reflections, wetness, refraction, caustics, redness on / off", runEyesStep},  // [EYES]
   };
   return steps;
 }

@@ -57,14 +57,15 @@ void addPostOptions(CLI::App& cmd, PostCliOptions& options) {
 }
 
 Status applyScenePost(render::PassGraph& graph, const render::Scene& scene,
-                      const PostCliOptions& options) {
+                      const PostCliOptions& options, int frameCount) {
   const render::RenderPasses& passes = scene.settings.passes;
   graph.setEnabled("smaa", passes.smaa);
   graph.setEnabled("bloom", passes.bloom);
   graph.setEnabled("grain", passes.grain);
   const render::PostSettings& post = scene.settings.post;
   if (auto* smaa = dynamic_cast<render::SmaaPass*>(graph.find("smaa"))) {
-    smaa->params().mode = post.aa == render::PostAa::kT2x ? render::SmaaMode::kT2x : render::SmaaMode::k1x;
+    const bool t2x = post.aa == render::PostAa::kT2x || (post.aa == render::PostAa::kAuto && frameCount > 1);
+    smaa->params().mode = t2x ? render::SmaaMode::kT2x : render::SmaaMode::k1x;
     smaa->params().edges = render::SmaaEdgeMode(int(post.edges));
   }
   if (auto* bloom = dynamic_cast<render::BloomPass*>(graph.find("bloom"))) {

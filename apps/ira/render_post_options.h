@@ -25,9 +25,10 @@ struct PostCliOptions {
 
 void addPostOptions(CLI::App& cmd, PostCliOptions& options);
 
-// Scene path: the scene's settings, then the command-line overrides. Errors: a bad --aa.
+// Scene path: the scene's settings, then the command-line overrides. `frameCount`: how many
+// frames this run renders (post.aa "auto" picks T2x when > 1). Errors: a bad --aa.
 Status applyScenePost(render::PassGraph& graph, const render::Scene& scene,
-                      const PostCliOptions& options);
+                      const PostCliOptions& options, int frameCount);
 // Mesh / ICT path: only the command-line options (all post effects off by default);
 // `focusDefaultCm` is the camera's distance to its target.
 Status applyPostOptions(render::PassGraph& graph, const PostCliOptions& options,

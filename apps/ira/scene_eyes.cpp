@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ira/bake/eye_caustics.h"
+#include "ira/bake/eye_caustics_io.h"
 #include "ira/bake/ray_scene.h"
 #include "ira/bake/reflection_occlusion.h"
 #include "ira/face/eye_geometry.h"
@@ -19,7 +20,7 @@ render::EyePass* eyePass(render::Renderer& renderer) {
 
 
 void applyGeometry(render::EyeParams& eye, const face::EyeGeometry& geometry,
-                   const Affine3f& transform) {
+                   const Affine3f& transform, const render::EyeSettings& settings) {
   const float scale = transform.linear().col(0).norm();
   eye.centre = transform * geometry.centre;
   eye.front = (transform.linear() * geometry.front).normalized();
@@ -27,6 +28,7 @@ void applyGeometry(render::EyeParams& eye, const face::EyeGeometry& geometry,
   eye.limbusRadius = geometry.limbusRadius * scale;
   eye.irisPlane = geometry.irisPlane * scale;
   eye.eyeRadius = geometry.eyeRadius * scale;
+  if (settings.irisDepthCm >= 0.0f) eye.irisPlane = geometry.apex * scale - settings.irisDepthCm;
 }
 
 }  // namespace
@@ -45,7 +47,7 @@ int eyeIndexOfPart(std::string_view part) {
 
 Status setupSceneEyes(render::VulkanContext& ctx, render::Renderer& renderer,
                       const face::FaceModel& kit, std::span<const Vec3f> positions,
-                      const Affine3f& transform) {
+                      const Affine3f& transform, const render::EyeSettings& settings) {
   render::EyePass* eyes = eyePass(renderer);
   if (eyes == nullptr) return Error::unsupported("the renderer has no eyes pass");
   face::IrisMapParams irisParams;
@@ -61,7 +63,8 @@ Status setupSceneEyes(render::VulkanContext& ctx, render::Renderer& renderer,
     if (side == 0) left = geometry;
     render::EyeParams& eye = eyes->eye(side);
     eye.enabled = true;
-    applyGeometry(eye, geometry, transform);
+    render::applyEyeSettings(settings, *eyes, side);
+    applyGeometry(eye, geometry, transform, settings);
     eye.irisPupilFraction = irisParams.pupilFraction;
     eye.scleraBlue = scleraParams.baseColor.z();
     bake::ReflectionOcclusionParams roParams;
@@ -71,6 +74,10 @@ Status setupSceneEyes(render::VulkanContext& ctx, render::Renderer& renderer,
     const auto ro = bake::texelReflectionOcclusion(shell, 128, 128, geometry.front, roParams, {},
                                                    &occluders);
     IRA_TRY(eyes->setReflectionOcclusion(ctx, side, ro.occlusion));
+  }
+  if (!settings.causticsAtlas.empty()) {  // an `ira bake caustics` output
+    IRA_TRY_ASSIGN(const bake::EyeCausticsVolume baked, bake::readEyeCaustics(settings.causticsAtlas));
+    return eyes->setCaustics(ctx, baked.slices, baked.ambient, baked.inclinations.back());
   }
   bake::EyeCausticsParams bakeParams;
   bakeParams.eye.corneaRadius = left.corneaRadius;
@@ -83,14 +90,34 @@ Status setupSceneEyes(render::VulkanContext& ctx, render::Renderer& renderer,
 }
 
 void updateSceneEyes(render::Renderer& renderer, const face::FaceModel& kit,
-                     std::span<const Vec3f> positions, const Affine3f& transform) {
+                     std::span<const Vec3f> positions, const Affine3f& transform,
+                     const render::EyeSettings& settings) {
   render::EyePass* eyes = eyePass(renderer);
   if (eyes == nullptr) return;
   for (int side = 0; side < 2; ++side) {
     if (!eyes->eye(side).enabled) continue;
     auto geometry = face::measureEyeGeometry(kit, positions, side == 0);
-    if (geometry) applyGeometry(eyes->eye(side), *geometry, transform);
+    if (geometry) applyGeometry(eyes->eye(side), *geometry, transform, settings);
   }
+}
+
+Expected<std::vector<std::unique_ptr<render::TearFilmBlend>>> setupSceneTearFilms(
+    render::VulkanContext& ctx, render::Renderer& renderer, const face::FaceModel& kit,
+    std::span<const std::string> parts, std::span<const std::uint32_t> instances, float wetness) {
+  std::vector<std::unique_ptr<render::TearFilmBlend>> blends;
+  for (std::size_t i = 0; i < parts.size() && i < instances.size(); ++i) {
+    const bool left = parts[i] == "Lacrimal fluid left";
+    if (!left && parts[i] != "Lacrimal fluid right") continue;
+    IRA_TRY_ASSIGN(const face::EyeGeometry eye, face::measureEyeGeometry(kit, kit.neutral.positions, left));
+    IRA_TRY_ASSIGN(const std::vector<Vec3f> dry, face::dryTearFilm(kit, kit.neutral.positions, eye, left));
+    const mesh::Mesh wet = face::partFacesMesh(kit, {parts[i]});
+    IRA_TRY_ASSIGN(auto blend, render::TearFilmBlend::create(ctx, wet, dry, renderer.gpuMesh(instances[i])));
+    blend->setWetness(wetness);
+    render::TearFilmBlend* b = blend.get();
+    renderer.addComputeStep([b](VkCommandBuffer cmd) { b->record(cmd); });
+    blends.push_back(std::move(blend));
+  }
+  return blends;
 }
 
 std::vector<Vec3f> posedEyePositions(const face::FaceModel& kit, std::span<const float> weights) {

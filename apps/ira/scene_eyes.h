@@ -5,13 +5,17 @@
 // procedural iris and sclera maps, the caustics bake and the reflection-occlusion bake; per frame
 // the eye frames follow the pose (gaze blendshapes and head transform).
 
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ira/core/error.h"
 #include "ira/core/math.h"
 #include "ira/face/face_model.h"
+#include "ira/render/deform/tear_film_blend.h"
+#include "ira/render/eye_settings.h"
 #include "ira/render/renderer.h"
 
 namespace ira::cli {
@@ -22,15 +26,30 @@ std::string eyeShellPart(std::string_view part);
 int eyeIndexOfPart(std::string_view part);
 
 // Sets up both eyes of the renderer's "eyes" pass for `kit` posed at `positions` (#V, cm) under
-// `transform`. Errors: no eyes pass, the kit's eyes cannot be measured.
+// `transform`, with the scene's eye settings (refraction, wetness, redness, SSR, caustics; the
+// caustics come from settings.causticsAtlas, an `ira bake caustics` output, when set, else they
+// are baked here). Errors: no eyes pass, the kit's eyes cannot be measured, the atlas cannot be
+// read.
 Status setupSceneEyes(render::VulkanContext& ctx, render::Renderer& renderer,
                       const face::FaceModel& kit, std::span<const Vec3f> positions,
-                      const Affine3f& transform);
+                      const Affine3f& transform, const render::EyeSettings& settings = {});
 
 // Moves the eye frames to the pose: `positions` (#V, cm, e.g. posedEyePositions) and the head
 // transform. Eyes whose geometry cannot be measured keep their previous frame.
+// settings.irisDepthCm (when >= 0) is kept against the re-measured apex.
 void updateSceneEyes(render::Renderer& renderer, const face::FaceModel& kit,
-                     std::span<const Vec3f> positions, const Affine3f& transform);
+                     std::span<const Vec3f> positions, const Affine3f& transform,
+                     const render::EyeSettings& settings = {});
+
+// The tear films of a scene that no performance deforms: each drawn "Lacrimal fluid left/right"
+// part (`parts[i]` drawn as instance `instances[i]`, the kit's whole vertex set as
+// face::partFacesMesh makes it) blended on the GPU between face::dryTearFilm and the kit's wet
+// state at `wetness` (deform/tear_film_blend.h, in the renderer's deform pass). The blends must
+// outlive the renderer's frames. Errors: the eyes or the film parts cannot be measured, GPU
+// memory.
+Expected<std::vector<std::unique_ptr<render::TearFilmBlend>>> setupSceneTearFilms(
+    render::VulkanContext& ctx, render::Renderer& renderer, const face::FaceModel& kit,
+    std::span<const std::string> parts, std::span<const std::uint32_t> instances, float wetness);
 
 // The neutral with the expression deltas applied to the eyeball parts' vertices only (the rest
 // stays neutral): cheap enough per frame. weights: one per kit expression (missing = 0).

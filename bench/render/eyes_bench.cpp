@@ -18,6 +18,7 @@
 #include "ira/face/eye_maps.h"
 #include "ira/face/ict_facekit.h"
 #include "ira/face/part_faces_mesh.h"
+#include "ira/render/deform/tear_film_blend.h"
 #include "ira/render/passes/eye_pass.h"
 #include "ira/render/renderer.h"
 #include "ira/render/shading/light_evaluation.h"
@@ -99,10 +100,17 @@ int main(int argc, char** argv) {
   }
   render::Material film;
   film.tearFilm = true;
-  if (auto added = (*renderer)->addMesh(face::partFacesMesh(*kit, {"Lacrimal fluid left"}), film);
-      !added) {
-    return fail(added.error().message());
-  }
+  const mesh::Mesh filmMesh = face::partFacesMesh(*kit, {"Lacrimal fluid left"});
+  auto added = (*renderer)->addMesh(filmMesh, film);
+  if (!added) return fail(added.error().message());
+  // The film's wetness blendshape on the GPU each frame (deform/tear_film_blend.h).
+  auto dry = face::dryTearFilm(*kit, kit->neutral.positions, left, true);
+  if (!dry) return fail(dry.error().message());
+  auto blend = render::TearFilmBlend::create(**ctx, filmMesh, *dry, (*renderer)->gpuMesh(*added));
+  if (!blend) return fail(blend.error().message());
+  render::TearFilmBlend* b = blend->get();
+  b->setWetness(0.7f);
+  (*renderer)->addComputeStep([b](VkCommandBuffer cmd) { b->record(cmd); });
   render::FrameInput input;
   const Vec3f target = left.centre + 1.3f * left.front;
   input.camera.position = target + Vec3f(2.0f, 0.5f, 9.0f);
@@ -114,7 +122,17 @@ int main(int argc, char** argv) {
                                                         Vec3f::Ones(), 1500.0f)};
   input.exposure = render::shading::exposureFromEv100(9.5f);
   std::vector<std::pair<std::string, std::vector<double>>> passes;
-  for (int f = 0; f < 10; ++f) {
+  std::vector<double> eyesWithSsr;  // the eyes pass with screen-space reflections on
+  for (int f = 0; f < 16; ++f) {
+    eyes->ssr().enabled = f >= 10;
+    if (f >= 10) {
+      if (auto s = (*renderer)->render(input); !s) return fail(s.error().message());
+      if (f < 12) continue;
+      for (const auto& [name, ms] : (*renderer)->lastFrame().gpu.passes) {
+        if (name == "eyes") eyesWithSsr.push_back(ms);
+      }
+      continue;
+    }
     if (auto s = (*renderer)->render(input); !s) return fail(s.error().message());
     if (f < 2) continue;
     for (const auto& [name, ms] : (*renderer)->lastFrame().gpu.passes) {
@@ -135,7 +153,9 @@ int main(int argc, char** argv) {
                                    {"statistic", "median of 8 frames"},
                                    {"view", "left eye close-up, 20 degree field of view"},
                                    {"gpu_pass_ms", passJson},
-                                   {"gpu_total_ms", total}};
+                                   {"gpu_total_ms", total},
+                                   {"eyes_with_ssr_ms", median(eyesWithSsr)},
+                                   {"eyes_with_ssr_statistic", "median of 4 frames"}};
   const std::string text = report.dump(2) + "\n";
   std::cout << text;
   if (argc > 1) {

@@ -6,3 +6,7 @@ foreach(target ira_cli_tests ira_cli_data_tests)
     add_dependencies(${target} ira)
   endif()
 endforeach()
+# The viewer's scripted toggles (viewer_toggle_data_test.cpp) run the ira-view built beside `ira`.
+if(TARGET ira_cli_data_tests AND TARGET ira-view)
+  add_dependencies(ira_cli_data_tests ira-view)
+endif()

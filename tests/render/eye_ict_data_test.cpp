@@ -16,6 +16,7 @@
 #include "ira/face/part_faces_mesh.h"
 #include "ira/image/image_io.h"
 #include "ira/render/environment_probe.h"
+#include "ira/render/deform/tear_film_blend.h"
 #include "ira/render/passes/eye_pass.h"
 #include "ira/render/renderer.h"
 #include "ira/render/shading/cube_map.h"
@@ -229,31 +230,74 @@ TEST_F(EyeIctData, CloseUpsShowEachEyeFeature) {
   EXPECT_GT(roMean, 0.2);
   EXPECT_GT(roChange, 1e-4);
 
+  // Screen-space reflections off / on (notes 3405-3500): a wider view from the nose's side under
+  // a harsh key light and a dim sky, so the lit face shows in the eye; reflection occlusion off
+  // so only SSR occludes the probe.
+  {
+    eye.reflectionOcclusion = 0.0f;
+    FrameInput harsh = closeUp(scene, 35.0f, Vec3f(-0.5f, -0.3f, -1.0f), 8000.0f);
+    harsh.camera.verticalFovDegrees = 34.0f;
+    harsh.probeScale = 150.0f;
+    std::vector<image::Image> ssr;
+    std::vector<image::Image> ssrSpecular;
+    for (bool on : {false, true}) {
+      scene.eyes->ssr().enabled = on;
+      ssr.push_back(render(scene, harsh));
+      auto specular = readbackToImage(ctx(), scene.renderer->targets().specular);
+      ASSERT_TRUE(specular);
+      ssrSpecular.push_back(*specular);
+    }
+    scene.eyes->ssr().enabled = false;
+    eye.reflectionOcclusion = 1.0f;
+    image::Image change(int(kWidth), int(kHeight), 3);  // |specular on - off| x 1/4 cd/m^2
+    for (int y = 0; y < int(kHeight); ++y) {
+      for (int x = 0; x < int(kWidth); ++x) {
+        for (int c = 0; c < 3; ++c) {
+          change.at(x, y, c) = std::min(
+              std::abs(ssrSpecular[1].at(x, y, c) - ssrSpecular[0].at(x, y, c)) / 4.0f, 1.0f);
+        }
+      }
+    }
+    ssr.push_back(change);
+    saveStrip(ssr, "eye_ssr.png");
+    const double ssrChange = centreDifference(ssrSpecular[0], ssrSpecular[1], 25.0f);
+    std::printf("SSR off->on: specular mean |change| %.4f cd/m^2 near the eye, output %.4f\n",
+                ssrChange, centreDifference(ssr[0], ssr[1], 25.0f));
+    EXPECT_GT(ssrChange, 0.01);
+  }
+
   // Wetness geometry (the lacrimal fluid as a tear film: soft, blurring, with specular lines):
-  // none, dry (drained onto the globe), wet, seen from below at 25 degrees.
+  // none, then one film instance blended on the GPU (deform/tear_film_blend.h) at wetness 0
+  // (drained onto the globe), 0.5 and 1, seen from below.
   {
     const face::FaceModel& kit = ira::test::ictKitWithoutIdentities();
+    mesh::Mesh wetMesh = face::partFacesMesh(kit, {"Lacrimal fluid left"});
+    // partFacesMesh keeps all of the kit's vertices, so the dry state is dryTearFilm's as is.
     auto dry = face::dryTearFilm(kit, kit.neutral.positions, scene.left, true);
     ASSERT_TRUE(dry);
-    mesh::Mesh wetMesh = face::partFacesMesh(kit, {"Lacrimal fluid left"});
-    mesh::Mesh dryMesh = wetMesh;
-    dryMesh.positions = *dry;
     Material film;
     film.tearFilm = true;
-    auto wetIndex = scene.renderer->addMesh(wetMesh, film);
-    auto dryIndex = scene.renderer->addMesh(dryMesh, film);
-    ASSERT_TRUE(wetIndex && dryIndex);
+    auto filmIndex = scene.renderer->addMesh(wetMesh, film);
+    ASSERT_TRUE(filmIndex);
+    auto blend = TearFilmBlend::create(ctx(), wetMesh, *dry,
+                                       scene.renderer->gpuMesh(*filmIndex));
+    ASSERT_TRUE(blend) << blend.error().message();
+    TearFilmBlend* b = blend->get();
+    scene.renderer->addComputeStep([b](VkCommandBuffer cmd) { b->record(cmd); });
     FrameInput below = closeUp(scene, 10.0f, keyLight, 1500.0f);
     below.camera.position += Vec3f(0.0f, -4.0f, 0.0f);
     std::vector<image::Image> wetness;
-    for (int state = 0; state < 3; ++state) {  // none, dry, wet
-      scene.renderer->setVisible(*dryIndex, state == 1);
-      scene.renderer->setVisible(*wetIndex, state == 2);
+    scene.renderer->setVisible(*filmIndex, false);
+    wetness.push_back(render(scene, below));
+    scene.renderer->setVisible(*filmIndex, true);
+    for (float w : {0.0f, 0.5f, 1.0f}) {
+      b->setWetness(w);
       wetness.push_back(render(scene, below));
     }
-    scene.renderer->setVisible(*dryIndex, false);
-    scene.renderer->setVisible(*wetIndex, false);
+    scene.renderer->clearComputeSteps();
+    scene.renderer->setVisible(*filmIndex, false);
     saveStrip(wetness, "eye_wetness_geometry.png");
+    wetness.erase(wetness.begin() + 2);  // none, dry, wet as before
     const double wetChange = centreDifference(wetness[0], wetness[2], 90.0f);
     const double dryChange = centreDifference(wetness[0], wetness[1], 90.0f);
     std::printf("tear film: none->dry %.5f, none->wet %.5f\n", dryChange, wetChange);

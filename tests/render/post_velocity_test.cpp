@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ira/render/passes/smaa_pass.h"
+#include "ira/render/gpu_mesh.h"
 #include "ira/render/renderer.h"
 #include "ira/render/vk/transfer.h"
 #include "post_test_scene.h"
@@ -54,6 +55,69 @@ TEST_F(PostVelocityTest, RigidInstanceMotionGivesItsScreenDisplacement) {
   ASSERT_TRUE(velocity);
   EXPECT_NEAR(velocity->at(cx, cy, 0), 0.0f, 1e-3f);
   EXPECT_NEAR(velocity->at(cx, cy, 1), 0.0f, 1e-3f);
+}
+
+// A deforming mesh (what the GPU blendshape / skinning deformers do: the vertex stream is
+// rewritten before the Z pre-pass): the velocity holds each surface point's own motion.
+TEST_F(PostVelocityTest, DeformingMeshGivesItsPerVertexScreenMotion) {
+  auto renderer = Renderer::create(ctx(), {kSize, kSize});
+  ASSERT_TRUE(renderer) << renderer.error().message();
+  const mesh::Mesh rest = test::flatPolygon({{-5, -5}, {5, -5}, {5, 5}, {-5, 5}});
+  auto square = (*renderer)->addMesh(rest, test::diffuse({0.5f, 0.5f, 0.5f}));
+  ASSERT_TRUE(square);
+  // The deformation: x' = 1.2 x + 1, y' = y - 0.5 (affine, so exact inside the triangles too).
+  auto deform = [](const Vec3f& p) { return Vec3f(1.2f * p.x() + 1.0f, p.y() - 0.5f, p.z()); };
+  mesh::Mesh deformed = rest;
+  for (Vec3f& p : deformed.positions) p = deform(p);
+  const MeshVertices stream = buildMeshVertices(deformed);
+  GpuMesh& gpuMesh = (*renderer)->gpuMesh(*square);
+  bool write = false;
+  (*renderer)->addComputeStep([&](VkCommandBuffer cmd) {
+    if (!write) return;
+    vkCmdUpdateBuffer(cmd, gpuMesh.vertices.buffer, 0, stream.interleaved.size() * sizeof(float),
+                      stream.interleaved.data());
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_SHADER_READ_BIT |
+                            VK_ACCESS_TRANSFER_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                             VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         0, 1, &barrier, 0, nullptr, 0, nullptr);
+  });
+  const FrameInput input = test::headOnFrame();
+  ASSERT_TRUE((*renderer)->render(input));
+  write = true;  // frame 1: the mesh deforms
+  ASSERT_TRUE((*renderer)->render(input));
+  auto velocity = readbackToImage(ctx(), (*renderer)->targets().velocity);
+  ASSERT_TRUE(velocity);
+  (*renderer)->clearComputeSteps();
+  // Two surface points: rest (0, 0) -> (1, -0.5) and rest (3, 3) -> (4.6, 2.5).
+  int checked = 0;
+  for (const Vec3f& restPoint : {Vec3f(0, 0, 0), Vec3f(3, 3, 0)}) {
+    const Vec2f now = project(input.camera, deform(restPoint));
+    const Vec2f expected = now - project(input.camera, restPoint);
+    const int x = int(now.x()), y = int(now.y());
+    // The pixel centre sees a slightly different surface point: the velocity field is affine
+    // there, so compare at the pixel centre's own point.
+    const Vec2f centre(float(x) + 0.5f, float(y) + 0.5f);
+    const Vec2f slope(1.0f - 1.0f / 1.2f, 0.0f);  // d(velocity.x)/d(pixel x) of the stretch
+    const Vec2f atCentre = expected + Vec2f(slope.x() * (centre.x() - now.x()), 0.0f);
+    EXPECT_NEAR(velocity->at(x, y, 0), atCentre.x(), 0.02f);
+    EXPECT_NEAR(velocity->at(x, y, 1), atCentre.y(), 0.02f);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+  // The two points move differently (not a rigid motion): x velocity 1.2 vs 1.8 cm of motion.
+  const Vec2f a = project(input.camera, deform(Vec3f(3, 3, 0)));
+  const Vec2f b = project(input.camera, deform(Vec3f(0, 0, 0)));
+  EXPECT_GT(velocity->at(int(a.x()), int(a.y()), 0), velocity->at(int(b.x()), int(b.y()), 0) + 0.5f);
+  // Frame 2: the stream stays deformed: no motion any more.
+  ASSERT_TRUE((*renderer)->render(input));
+  velocity = readbackToImage(ctx(), (*renderer)->targets().velocity);
+  ASSERT_TRUE(velocity);
+  EXPECT_NEAR(velocity->at(int(a.x()), int(a.y()), 0), 0.0f, 1e-3f);
+  EXPECT_NEAR(velocity->at(int(a.x()), int(a.y()), 1), 0.0f, 1e-3f);
 }
 
 TEST_F(PostVelocityTest, CameraMotionGivesVelocityOfStaticGeometry) {

@@ -61,6 +61,14 @@ TEST(SkinScene, BadValuesNameTheKey) {
        "settings.skin.color_bleed_strength[0]"},
       {R"({"version": 1, "materials": [{"name": "m", "cavity_strength": 2}]})",
        "materials[0].cavity_strength"},
+      {R"({"version": 1, "settings": {"transmittance": {"samples": 3}}})",
+       "settings.transmittance.samples"},
+      {R"({"version": 1, "settings": {"transmittance": {"mode": "double"}}})",
+       "settings.transmittance.mode"},
+      {R"({"version": 1, "settings": {"skin": {"ambient_sss_bands": 3}}})",
+       "settings.skin.ambient_sss_bands"},
+      {R"({"version": 1, "materials": [{"name": "m", "ambient_sss_strength": -1}]})",
+       "materials[0].ambient_sss_strength"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
@@ -68,6 +76,38 @@ TEST(SkinScene, BadValuesNameTheKey) {
     ASSERT_FALSE(scene.ok());
     EXPECT_EQ(scene.error().field(), c.field) << scene.error().message();
   }
+}
+
+TEST(SkinScene, AmbientSssKeysParseAndRoundTrip) {
+  SceneLoadOptions noFiles;
+  noFiles.checkFiles = false;
+  auto scene = parseScene(R"({"version": 1,
+    "materials": [{"name": "baked", "type": "skin", "sh_transmittance": "bake", "ambient_sss_strength": 0.5},
+                  {"name": "file", "type": "skin", "sh_transmittance": "head_sh4.csv"},
+                  {"name": "none", "type": "skin"}],
+    "settings": {"skin": {"ambient_sss": false, "ambient_sss_bands": 1, "ambient_sss_strength": 2},
+                 "transmittance": {"mode": "single", "samples": 16}}})",
+                          "/tmp/sh.json", noFiles);
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
+  EXPECT_TRUE(scene->materials[0].bakeShTransmittance);
+  EXPECT_TRUE(scene->materials[0].shTransmittanceFile.empty());
+  EXPECT_FLOAT_EQ(scene->materials[0].ambientSssStrength, 0.5f);
+  EXPECT_FALSE(scene->materials[1].bakeShTransmittance);
+  EXPECT_EQ(scene->materials[1].shTransmittanceFile, std::filesystem::path("/tmp/head_sh4.csv"));
+  EXPECT_FLOAT_EQ(scene->materials[1].ambientSssStrength, 1.0f);
+  EXPECT_FALSE(scene->materials[2].bakeShTransmittance);
+  EXPECT_TRUE(scene->materials[2].shTransmittanceFile.empty());
+  EXPECT_FALSE(scene->settings.skin.ambientSss);
+  EXPECT_EQ(scene->settings.skin.ambientSssBands, 1);
+  EXPECT_FLOAT_EQ(scene->settings.skin.ambientSssStrength, 2.0f);
+  EXPECT_EQ(scene->settings.transmittanceMode, shading::TransmittanceMode::kSingle);
+  EXPECT_EQ(scene->settings.transmittanceSamples, 16);
+  const std::filesystem::path path = ira::test::scratchDir() / "skin_sh_scene.json";
+  ASSERT_TRUE(saveScene(path, *scene));
+  auto again = loadScene(path, noFiles);
+  ASSERT_TRUE(again.ok()) << again.error().message();
+  EXPECT_EQ(again->settings, scene->settings);
+  EXPECT_EQ(again->materials, scene->materials);
 }
 
 }  // namespace

@@ -3,8 +3,11 @@
 // rotating head (flicker = mean absolute frame-to-frame change beyond the reference's).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "../face/ict_kit.h"
@@ -12,6 +15,7 @@
 #include "ira/render/passes/smaa_pass.h"
 #include "ira/render/renderer.h"
 #include "ira/render/shading/light_evaluation.h"
+#include "ira/render/vk/transfer.h"
 #include "post_test_scene.h"
 #include "test_data.h"
 #include "vk_fixture.h"
@@ -74,17 +78,57 @@ TEST_F(SmaaIctTest, HeadSilhouettePsnrAndTemporalStability) {
   // Temporal stability: the head turns 0.25 degrees per frame. Flicker = mean |I_t - (I_t-1 +
   // I_t+1) / 2|, the temporal second difference: ~0 for smooth motion, large for patterns that
   // alternate or pop from frame to frame.
+  // Two measures over frames 2..11 (the first two let T2x converge):
+  //  - the brief's flicker: mean |I_t(p) - I_t-1(p - v(p))|, the frame-to-frame change after
+  //    motion compensation, with the previous frame read bilinearly at p - v and v the velocity
+  //    target of the SMAA 1x run (unjittered; the same camera path in every run);
+  //  - the temporal second difference mean |I_t - (I_t-1 + I_t+1) / 2| (no compensation): ~0
+  //    for smooth motion, large for patterns that alternate or pop from frame to frame.
+  struct Flicker {
+    double compensated = 0.0;
+    double secondDifference = 0.0;
+  };
+  std::vector<image::Image> velocities;
   auto flicker = [&](SmaaMode mode) {
     smaa.params().mode = mode;
     smaa.resetHistory();
     std::vector<image::Image> frames;
+    const bool recordVelocity = velocities.empty();
     for (int f = 0; f < 12; ++f) {
       EXPECT_TRUE((*renderer)->render(profileFrame(kit.neutral, 70.0f + 0.25f * float(f))));
       auto ldr = (*renderer)->readLdr();
-      if (!ldr) return 0.0;
+      if (!ldr) return Flicker{};
+      if (recordVelocity) {
+        auto velocity = readbackToImage(ctx(), (*renderer)->targets().velocity);
+        if (!velocity) return Flicker{};
+        velocities.push_back(*velocity);
+      }
       if (f >= 2) frames.push_back(*ldr);
     }
+    Flicker out;
     double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t t = 1; t < frames.size(); ++t) {
+      const image::Image& v = velocities[t + 2];
+      for (int y = 0; y < int(kSize); ++y) {
+        for (int x = 0; x < int(kSize); ++x) {
+          const float px = float(x) - v.at(x, y, 0), py = float(y) - v.at(x, y, 1);
+          if (px < 0.0f || py < 0.0f || px > float(kSize - 1) || py > float(kSize - 1)) continue;
+          const int x0 = std::min(int(px), int(kSize) - 2), y0 = std::min(int(py), int(kSize) - 2);
+          const float fx = px - float(x0), fy = py - float(y0);
+          for (int c = 0; c < 3; ++c) {
+            const image::Image& p = frames[t - 1];
+            const float previous =
+                (1 - fy) * ((1 - fx) * p.at(x0, y0, c) + fx * p.at(x0 + 1, y0, c)) +
+                fy * ((1 - fx) * p.at(x0, y0 + 1, c) + fx * p.at(x0 + 1, y0 + 1, c));
+            sum += std::abs(frames[t].at(x, y, c) - previous);
+            ++count;
+          }
+        }
+      }
+    }
+    out.compensated = sum / double(std::max<std::size_t>(count, 1));
+    sum = 0.0;
     for (std::size_t t = 1; t + 1 < frames.size(); ++t) {
       for (int y = 0; y < int(kSize); ++y) {
         for (int x = 0; x < int(kSize); ++x) {
@@ -95,18 +139,32 @@ TEST_F(SmaaIctTest, HeadSilhouettePsnrAndTemporalStability) {
         }
       }
     }
-    return sum / (double(frames.size() - 2) * kSize * kSize * 3);
+    out.secondDifference = sum / (double(frames.size() - 2) * kSize * kSize * 3);
+    return out;
   };
-  const double flicker1x = flicker(SmaaMode::k1x);
-  const double flickerT2x = flicker(SmaaMode::kT2x);
+  const Flicker flicker1x = flicker(SmaaMode::k1x);
+  const Flicker flickerT2x = flicker(SmaaMode::kT2x);
+  smaa.params().historyFilter = SmaaHistoryFilter::kBilinear;
+  const Flicker flickerBilinear = flicker(SmaaMode::kT2x);
+  smaa.params().historyFilter = SmaaHistoryFilter::kCatmullRom;
   smaa.params().enhancedReprojection = false;
-  const double flickerPlain = flicker(SmaaMode::kT2x);
-  std::printf("  flicker (mean |temporal second difference|): SMAA 1x %.6f, T2x %.6f, "
-              "T2x without the notes' slow-pixel weighting %.6f\n",
-              flicker1x, flickerT2x, flickerPlain);
+  const Flicker flickerPlain = flicker(SmaaMode::kT2x);
+  std::printf("  flicker, head turning 0.25 deg/frame (motion-compensated | second difference):\n");
+  std::printf("    SMAA 1x                                   %.6f | %.6f\n",
+              flicker1x.compensated, flicker1x.secondDifference);
+  std::printf("    SMAA T2x (Catmull-Rom history)            %.6f | %.6f\n",
+              flickerT2x.compensated, flickerT2x.secondDifference);
+  std::printf("    SMAA T2x, bilinear history                %.6f | %.6f\n",
+              flickerBilinear.compensated, flickerBilinear.secondDifference);
+  std::printf("    SMAA T2x, without the slow-pixel weighting %.6f | %.6f\n",
+              flickerPlain.compensated, flickerPlain.secondDifference);
+  // The brief's measure: T2x changes less from frame to frame than 1x once the motion is
+  // compensated.
+  EXPECT_LT(flickerT2x.compensated, flicker1x.compensated);
   // The notes' improvement (w *= weight * velocity) removes most of T2x's extra flicker on
-  // slow motion; T2x still flickers a little more than 1x here (docs/post.md).
-  EXPECT_LT(flickerT2x, 0.75 * flickerPlain);
+  // slow motion; T2x's second difference stays near 1x's (docs/post.md).
+  EXPECT_LT(flickerT2x.secondDifference, 0.75 * flickerPlain.secondDifference);
+  EXPECT_LT(flickerT2x.compensated, flickerPlain.compensated);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Antialiasing quality against a 16x16 supersampled reference (issue 7): PSNR of no AA,
 // SMAA 1x and SMAA T2x on a static converged view of thin lines, near-horizontal, diagonal and
-// near-vertical edges. Prints the table; asserts SMAA 1x >= no AA + 3 dB and T2x > 1x.
+// near-vertical edges. Prints the table (also without corner detection); asserts SMAA 1x >= no
+// AA + 3 dB and T2x > 1x (same settings, and 1x's best).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -56,6 +57,15 @@ TEST_F(SmaaQualityTest, SmaaBeatsNoAaAndT2xBeatsSmaa1x) {
   for (int frame = 0; frame < 4; ++frame) ASSERT_TRUE((*renderer)->render(input));
   auto t2x = (*renderer)->readLdr();
   ASSERT_TRUE(t2x);
+  // The same without SMAA's corner detection (SmaaParams::cornerDetection = false).
+  smaa.params().cornerDetection = false;
+  smaa.resetHistory();
+  for (int frame = 0; frame < 4; ++frame) ASSERT_TRUE((*renderer)->render(input));
+  auto t2xNoCorners = (*renderer)->readLdr();
+  smaa.params().mode = SmaaMode::k1x;
+  ASSERT_TRUE((*renderer)->render(input));
+  auto smaa1xNoCorners = (*renderer)->readLdr();
+  ASSERT_TRUE(t2xNoCorners && smaa1xNoCorners);
   // Thin lines (0.5-1 px bars, world x in [-8, 0], y in [-15, -4]): subpixel features that
   // morphological AA cannot rebuild and the second T2x sample resolves.
   auto crop = [](const image::Image& image) {
@@ -79,6 +89,15 @@ TEST_F(SmaaQualityTest, SmaaBeatsNoAaAndT2xBeatsSmaa1x) {
   std::printf("  SMAA 1x   %6.2f (%+.2f)    %6.2f (%+.2f)\n", p1x, p1x - pNone, l1x, l1x - lNone);
   std::printf("  SMAA T2x  %6.2f (%+.2f)    %6.2f (%+.2f)\n", pT2x, pT2x - pNone, lT2x,
               lT2x - lNone);
+  const double p1xNc = test::psnr(*smaa1xNoCorners, reference);
+  const double pT2xNc = test::psnr(*t2xNoCorners, reference);
+  const double l1xNc = test::psnr(crop(*smaa1xNoCorners), crop(reference));
+  const double lT2xNc = test::psnr(crop(*t2xNoCorners), crop(reference));
+  std::printf("  without corner detection:\n");
+  std::printf("  SMAA 1x   %6.2f (%+.2f)    %6.2f (%+.2f)\n", p1xNc, p1xNc - pNone, l1xNc,
+              l1xNc - lNone);
+  std::printf("  SMAA T2x  %6.2f (%+.2f)    %6.2f (%+.2f)\n", pT2xNc, pT2xNc - pNone, lT2xNc,
+              lT2xNc - lNone);
   int edgePixels = 0;
   for (int y = 0; y < edges->height(); ++y) {
     for (int x = 0; x < edges->width(); ++x) edgePixels += edges->at(x, y, 0) + edges->at(x, y, 1) > 0.0f;
@@ -87,6 +106,10 @@ TEST_F(SmaaQualityTest, SmaaBeatsNoAaAndT2xBeatsSmaa1x) {
   EXPECT_GE(p1x, pNone + 3.0);
   EXPECT_GE(pT2x, pNone + 3.0);
   EXPECT_GT(lT2x, l1x);  // subpixel features: the second sample
+  // T2x with its defaults beats 1x with the same settings and 1x at its best (without corner
+  // detection, which rounds less of the L shapes' blending away at this scene's corners).
+  EXPECT_GT(pT2x, p1x);
+  EXPECT_GT(pT2x, p1xNc);
   // Docs image: none | SMAA 1x | SMAA T2x | 16x16 reference, thin lines and edges, 4x.
   (void)image::saveImage(::ira::test::outputDir("post") / "post_aa_crops.png",
                          test::cropStrip({&*none, &*smaa1x, &*t2x, &reference}, 40, 50, 48, 50, 4));

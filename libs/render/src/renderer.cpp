@@ -26,6 +26,8 @@
 #include "ira/render/vk/sampler.h"
 #include "probe_upload.h"
 #include "skin/skin_upload.h"  // [SKIN]
+#include "stress/stress_upload.h"  // [STRESS]
+#include "skin/sh_transmittance_upload.h"  // [SKIN]
 #include "ira/render/vk/transfer.h"
 #include "ira/render/vk/vk_check.h"
 #include "ira/render/vk/vulkan_context.h"
@@ -79,6 +81,8 @@ struct Renderer::Instance {
   GpuMaterial material;
   GpuImage albedo, normal, specGloss;  // owned maps (invalid when the default is used)
   GpuImage occlusion, bentNormal;      // [SKIN] owned maps
+  detail::GpuStressInstance stress;    // [STRESS] owned stress maps and buffer
+  Buffer shTransmittance;              // [SKIN] SH4 per render vertex (binding 20)
   gpu::mat4 model;
   gpu::mat4 previousModel;  // [POST] model of the previous frame (velocity)
   bool visible = true;
@@ -132,6 +136,10 @@ Status Renderer::init(const RendererParams& params) {
   IRA_TRY_ASSIGN(defaultAlbedo_, makeSolidImage(ctx_, VK_FORMAT_R8G8B8A8_SRGB, white));
   IRA_TRY_ASSIGN(defaultNormal_, makeSolidImage(ctx_, VK_FORMAT_R8G8B8A8_UNORM, flat));
   IRA_TRY_ASSIGN(defaultSpecGloss_, makeSolidImage(ctx_, VK_FORMAT_R8G8B8A8_UNORM, white));
+  {  // [STRESS]
+    IRA_TRY_ASSIGN(detail::GpuStressInstance stress, detail::makeStressFallback(ctx_));
+    defaultStress_ = std::make_unique<detail::GpuStressInstance>(stress);
+  }
   {
     std::vector<shading::CubeMap> black(1, shading::makeCubeMap(1, 3, 0.0f));
     IRA_TRY_ASSIGN(defaultProbe_, detail::uploadProbeCube(ctx_, black));
@@ -161,7 +169,10 @@ Renderer::~Renderer() {
     destroyImage(ctx_, instance->specGloss);
     destroyImage(ctx_, instance->occlusion);   // [SKIN]
     destroyImage(ctx_, instance->bentNormal);  // [SKIN]
+    destroyBuffer(ctx_, instance->shTransmittance);  // [SKIN]
+    detail::destroyStressInstance(ctx_, instance->stress);  // [STRESS]
   }
+  if (defaultStress_) detail::destroyStressInstance(ctx_, *defaultStress_);  // [STRESS]
   destroyImage(ctx_, microstructure_);  // [SKIN]
   destroyImage(ctx_, defaultAlbedo_);
   destroyImage(ctx_, defaultNormal_);
@@ -212,6 +223,8 @@ Expected<std::uint32_t> Renderer::addMesh(const mesh::Mesh& mesh, const Material
     destroyImage(ctx_, instance->specGloss);
     destroyImage(ctx_, instance->occlusion);   // [SKIN]
     destroyImage(ctx_, instance->bentNormal);  // [SKIN]
+    destroyBuffer(ctx_, instance->shTransmittance);  // [SKIN]
+    detail::destroyStressInstance(ctx_, instance->stress);  // [STRESS]
     return error;
   };
   struct MapSpec {
@@ -258,8 +271,17 @@ Expected<std::uint32_t> Renderer::addMesh(const mesh::Mesh& mesh, const Material
     }
     instance->material.microstructure =
         microstructure_.valid() ? &microstructure_ : &defaultNormal_;
+    const bool ambientSss = !material.shTransmittance.empty() && material.ambientSssStrength > 0.0f;
+    if (ambientSss) {  // ambient SSS from SH (sh_transmittance_upload.h)
+      auto buffer = detail::uploadShTransmittance(ctx_, mesh, material.shTransmittance,
+                                                  material.ambientSssStrength);
+      if (!buffer) return fail(buffer.error());
+      instance->shTransmittance = *buffer;
+      instance->material.shTransmittance = &instance->shTransmittance;
+    }
     const std::uint32_t flags = (material.occlusionMap ? gpu::kSkinFlagOcclusionMap : 0u) |
-                                (material.bentNormalMap ? gpu::kSkinFlagBentNormalMap : 0u);
+                                (material.bentNormalMap ? gpu::kSkinFlagBentNormalMap : 0u) |
+                                (ambientSss ? gpu::kSkinFlagShTransmittance : 0u);
     instance->material.skin = {material.microstructureStrength, material.microstructureFrequency,
                                material.cavityStrength, static_cast<float>(flags)};
   }
@@ -269,6 +291,12 @@ Expected<std::uint32_t> Renderer::addMesh(const mesh::Mesh& mesh, const Material
     instance->material.translucency.y = t.y();
     instance->material.translucency.z = t.z();
     instance->material.castsShadow = material.castsShadow;
+  }
+  {  // [STRESS] stress map sets and the per-vertex stress buffer (stress/stress_upload.h)
+    auto stress = detail::uploadStressMaterial(ctx_, material.stress, instance->mesh.vertexCount);
+    if (!stress) return fail(stress.error());
+    instance->stress = *stress;
+    detail::bindStress(instance->stress, *defaultStress_, instance->material);
   }
   instance->material.eye = material.eye;  // [EYES] shaded by the "eyes" pass when 0 or 1
   instance->material.tearFilm = material.tearFilm;  // [EYES] drawn by the "transparency" pass
@@ -294,6 +322,25 @@ GpuMesh& Renderer::gpuMesh(std::uint32_t instance) {
   IRA_CHECK(instance < instances_.size(), "Renderer::gpuMesh: no instance " +
                                               std::to_string(instance));
   return instances_[instance]->mesh;
+}
+
+// [STRESS]
+Buffer& Renderer::stressBuffer(std::uint32_t instance) {
+  IRA_CHECK(instance < instances_.size(), "Renderer::stressBuffer: no instance " + std::to_string(instance));
+  IRA_CHECK(instances_[instance]->stress.vertices.valid(),
+            "Renderer::stressBuffer: instance " + std::to_string(instance) + " has no stress maps");
+  return instances_[instance]->stress.vertices;
+}
+
+Status Renderer::setStressEnabled(std::uint32_t instance, bool enabled) {
+  Buffer& buffer = stressBuffer(instance);  // checks the contract
+  detail::GpuStressInstance& stress = instances_[instance]->stress;
+  gpu::StressHeader header = stress.onHeader;
+  if (!enabled) header.params.x = header.params.y = 0.0f;
+  ctx_.waitIdle();
+  IRA_TRY(detail::writeStressHeader(ctx_, buffer, header));
+  stress.header = header;
+  return {};
 }
 
 void Renderer::addComputeStep(ComputeStepsPass::Step step) { computeSteps_->add(std::move(step)); }

@@ -112,6 +112,27 @@ float shadowMapTransmittance(int map, vec2 uv, float depth, float blurUv, float 
   return sum / float(count);
 }
 
+// [POST] T2x (notes 3850-3870, issue 7): while temporal AA is on (frame.temporal.params.y),
+// the transmittance's Poisson set is fixed per pixel (a hash of the pixel alone, or no
+// rotation without shadow jitter) and turned by a quarter turn on odd frames (frame parity,
+// temporal.params.x), so each pair of frames the resolve averages samples two different sets
+// (measured against a half turn and per-frame random angles: post_temporal_jitter_test,
+// docs/post.md). Otherwise shadowJitterAngle as for PCSS.
+float transmittanceRotation(uvec2 pixel) {
+  if (frame.temporal.params.y < 0.5) return shadowJitterAngle(pixel);
+  float base = 0.0;
+  if (frame.shadows.params.w > 0.5) {
+    uint h = pixel.x * 1973u + pixel.y * 9277u;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    base = 2.0 * kPi * (float(h >> 8) * (1.0 / 16777216.0));
+  }
+  return base + 0.5 * kPi * frame.temporal.params.x;
+}
+
 // Light transmitted through the skin from the back (cd/m^2, added to the diffuse lighting):
 // albedo / pi * E * transmittanceColor * profile * saturate(0.3 + dot(l, -n)) * strength.
 vec3 lightTransmittance(uint index, SurfaceSample surface, LightSample light,
@@ -126,7 +147,7 @@ vec3 lightTransmittance(uint index, SurfaceSample surface, LightSample light,
   ShadowCoord c = shadowCoord(map, worldPosition);
   if (!c.inside) return vec3(0.0);
   float blurUv = frame.shadows.transmittance2.x / shadowMapWorldWidth(map, c.depth);
-  float rotation = shadowJitterAngle(uvec2(gl_FragCoord.xy));
+  float rotation = transmittanceRotation(uvec2(gl_FragCoord.xy));  // [POST]
   float profile = shadowMapTransmittance(map, c.uv, c.depth, blurUv, rotation);
   return lambertBrdf(surface.albedo) * light.illuminance * color * (profile * fade);
 }

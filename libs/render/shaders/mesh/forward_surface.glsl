@@ -7,6 +7,8 @@
 //              regular, saturated or colour-bleed variant (notes 2272-2316); specular
 //              occlusion (notes 2207-2223) on the probe specular; bent normals (notes 2251-2262)
 //              for the ambient / SH and probe terms
+//   ambient SSS the probe's SH radiance times the baked per-vertex SH4 transmittance (notes
+//              3135-3163; SH1 or SH4 x SH4), added to the diffuse before SSS
 // Parameters: DrawConstants::skin and FrameData::skin (shared/skin_data.h). docs/skin.md.
 #ifndef IRA_FORWARD_SURFACE_GLSL
 #define IRA_FORWARD_SURFACE_GLSL
@@ -17,6 +19,16 @@ layout(set = 0, binding = kBindingMicrostructure) uniform sampler2D microstructu
 layout(set = 0, binding = kBindingOcclusion) uniform sampler2D occlusionMap;
 layout(set = 0, binding = kBindingBentNormal) uniform sampler2D bentNormalMap;
 layout(set = 0, binding = kBindingSsao) uniform sampler2D ssaoMap;
+// [SKIN] locations 10-12 (written by mesh_forward_skin.vert)
+layout(location = kLocationShTransmittance) in vec4 inShTransmittance;
+
+// Ambient transmittance integral of L(w) T(w) dw = sum_i L_i c_i over the first bands^2
+// coefficients (the C++ twin: bake::ambientShTransmittance), radiance SH in projectSh9 order.
+vec3 ambientShTransmittance(vec4 c, vec4 sh[9], uint bands) {
+  vec3 sum = c.x * sh[0].rgb;
+  if (bands >= 2u) sum += c.y * sh[1].rgb + c.z * sh[2].rgb + c.w * sh[3].rgb;
+  return sum;
+}
 
 // Set by buildSurface for ambientLighting (the SurfaceSample is shared with the light loop).
 vec3 skinAmbientNormal;  // world: the bent normal frame applied to the shading normal
@@ -99,6 +111,15 @@ void ambientLighting(SurfaceSample surface, inout vec3 diffuse, inout vec3 specu
   if (probeScale > 0.0) {
     vec3 irradiance = max(irradianceSh9(frame.sh, skinAmbientNormal), vec3(0.0));
     diffuse += probeScale * irradiance * albedo * (1.0 / kPi);
+    // Ambient SSS from SH (notes 3135-3163): not occluded (the light comes through the part).
+    if (frame.skin.ambientSss.x > 0.5 &&
+        (uint(draw.skin.w + 0.5) & kSkinFlagShTransmittance) != 0u) {
+      vec3 transmitted = max(ambientShTransmittance(inShTransmittance, frame.sh,
+                                                    uint(frame.skin.ambientSss.y + 0.5)),
+                             vec3(0.0));
+      diffuse += probeScale * frame.skin.ambientSss.z * lambertBrdf(surface.albedo) *
+                 draw.translucency.rgb * transmitted;
+    }
     float specularAo = frame.skin.occlusion.z > 0.0
                            ? specularOcclusion(ao, dot(skinAmbientNormal, surface.toEye),
                                                frame.skin.occlusion.z)

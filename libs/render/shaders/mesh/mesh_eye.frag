@@ -11,6 +11,7 @@
 //              (3230-3310), sharp on the cornea
 //   specular   two-lobe BRDF of the tear film, Fresnel F0 of the cornea; probe reflections
 //              occluded by the baked reflection-occlusion map with the notes' parallax (3380-3392)
+//              and by screen-space reflections, which also reflect the face (3405-3500, eye_ssr.glsl)
 // Outputs through forward_outputs.glsl, like the forward pass (no SSS on eyes: strength 0).
 #include "frame_data.h"
 #include "eye_data.h"
@@ -40,6 +41,7 @@ layout(location = 3) in vec4 inTangent;
 
 #include "forward_outputs.glsl"
 #include "forward_shadows.glsl"
+#include "eye_ssr.glsl"  // binding 24: the hdr copy (notes 3405-3500)
 
 // Frontal-projection texcoord of a local point (x, y) over `radius`: row 0 at +y.
 vec2 frontalTexcoord(vec2 xy, float radius) {
@@ -143,7 +145,12 @@ void main() {
     // Shadows of the lids and brows (the eyeballs cast none, notes 3662-3676). The iris is lit
     // through the cornea: its visibility is tested along the eye's axis, not the shell normal,
     // so the refracted light of a grazing lamp is not cut by the shell's terminator.
-    float scleraVisibility = lightVisibility(i, inWorldPosition, n);
+    // lightVisibility returns 0 where its normal faces away from the light (self-shadowing of
+    // shadow casters); the eyeball casts none, and its wrapped diffuse goes past the terminator,
+    // so the sclera is tested with its normal tipped towards the light there (else a hard dark
+    // band runs along the terminator: docs/eyes.md, "Shadows on the eyes").
+    vec3 scleraShadowNormal = normalize(n + max(0.1 - dot(n, light.toLight), 0.0) * light.toLight);
+    float scleraVisibility = lightVisibility(i, inWorldPosition, scleraShadowNormal);
     float irisVisibility = lightVisibility(i, inWorldPosition, front);
     vec3 irisDiffuse = irisAlbedo / kPi * irisIrradiance * irisVisibility;
     vec3 scleraDiffuse = scleraAlbedo / kPi * wrappedDiffuse(dot(n, light.toLight), eye.redness.w) *
@@ -168,12 +175,20 @@ void main() {
   float ro = uint(draw.skin.x + 0.5) == 0u ? texture(reflectionOcclusion0, roUv).r
                                            : texture(reflectionOcclusion1, roUv).r;
   float reflectionVisibility = mix(1.0, ro, eye.occlusion.x);
+  // Screen-space reflections (notes 3405-3500): a hit adds the face's colour by Schlick Fresnel
+  // and occludes the probe; interleaved-gradient jitter of the march per pixel.
+  float jitter = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+  SsrHit ssr = eyeScreenSpaceReflection(inWorldPosition, reflect(-v, specularNormal), eyeData.ssr,
+                                        eyeData.ssrFade, jitter);
+  float nDotV = clamp(dot(specularNormal, v), 0.0, 1.0);
+  float ssrFresnel = kCorneaF0 + (1.0 - kCorneaF0) * pow(1.0 - nDotV, 5.0);
+  specular += ssr.weight * ssrFresnel * ssr.radiance;
   float probeScale = frame.lightSet.probe.x;
   if (probeScale > 0.0) {
     vec3 irisE = max(irradianceSh9(frame.sh, front), vec3(0.0)) * ambientIris;
     vec3 scleraE = max(irradianceSh9(frame.sh, n), vec3(0.0));
     diffuse += probeScale / kPi * mix(irisAlbedo * irisE, scleraAlbedo * scleraE, scleraWeight);
-    specular += probeScale * reflectionVisibility *
+    specular += probeScale * reflectionVisibility * (1.0 - ssr.weight) *
                 environmentSpecular(probeMap, brdfLut, specularNormal, v, surface.gloss,
                                     surface.f0, frame.lightSet.probe.y);
   }

@@ -24,12 +24,14 @@ layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
 
 #include "forward_surface.glsl"
+#include "forward_stress.glsl"  // [STRESS]
 #include "forward_shadows.glsl"
 #include "forward_outputs.glsl"
 
 void main() {
   vec3 geometricNormal = normalize(inNormal);
   SurfaceSample surface = buildSurface(geometricNormal);
+  applyStressDetail(surface, geometricNormal);  // [STRESS] stress-blended map sets
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   ambientLighting(surface, diffuse, specular);

@@ -38,6 +38,11 @@ struct GpuEye {
 
 struct EyeFrameData {
   GpuEye eyes[kMaxEyes];
+  // Screen-space reflections (notes 3405-3500; passes/eye_pass.h EyeSsrParams), both eyes:
+  vec4 ssr;      // x strength [0, 1] (0 = off), y max ray length (cm), z hit thickness (cm),
+                 // w ray-march step count
+  vec4 ssrFade;  // x screen-edge fade width (fraction of the screen), y fraction of the ray
+                 // length where the distance fade starts, z binary-refinement steps, w 0
 };
 
 IRA_SHARED_END

@@ -8,6 +8,7 @@
 #include "light_data.h"
 #include "shadow_data.h"
 #include "skin_data.h"
+#include "stress_data.h"  // [STRESS]
 #include "temporal_data.h"
 
 IRA_SHARED_BEGIN
@@ -30,6 +31,7 @@ IRA_CONST(uint, kBindingFirstShadow, 6)
 IRA_CONST(uint, kBindingFirstSkin, 8)
 IRA_CONST(uint, kBindingFirstTemporal, 12)
 IRA_CONST(uint, kBindingFirstSss, 14)
+IRA_CONST(uint, kBindingFirstStress, 16)  // [STRESS] 16-19: stress_data.h
 
 struct FrameData {
   mat4 view;            // world (cm) -> camera; camera looks along -z

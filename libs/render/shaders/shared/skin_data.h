@@ -25,6 +25,18 @@ IRA_CONST(uint, kBindingSsao, 11)           // sampler2D R16F: the `ao` target (
 
 IRA_CONST(uint, kSkinFlagOcclusionMap, 1)
 IRA_CONST(uint, kSkinFlagBentNormalMap, 2)
+IRA_CONST(uint, kSkinFlagShTransmittance, 4)  // binding 20 holds this mesh's SH4 transmittance
+
+// Bindings 20-23 of the forward pass's set 0 (ambient SSS from SH, notes 3135-3163).
+// 20: readonly storage buffer, vec4 per RENDER vertex (gpu_mesh.h, indexed by gl_VertexIndex in
+//     mesh_forward_skin.vert): the baked SH4 transmittance (bake/sh_transmittance.h, order Y00,
+//     y, z, x, object space) times the material's ambientSssStrength. Read only when the draw's
+//     flags have kSkinFlagShTransmittance; otherwise the mesh's vertex buffer is bound as a
+//     never-read stand-in. 21-23: free.
+IRA_CONST(uint, kBindingShTransmittance, 20)
+// Varyings of the forward vertex stage (locations 10-12 reserved for skin): 10 = vec4 SH4
+// transmittance, band 1 rotated to world space. 11-12: free.
+IRA_CONST(uint, kLocationShTransmittance, 10)
 
 // Ambient-occlusion variants of SkinFrameData::occlusion.w (notes 2272-2316).
 IRA_CONST(uint, kAoModeRegular, 0)     // ao * colour
@@ -43,6 +55,11 @@ struct SkinFrameData {
   // multiplies the specular, the notes' "not good" variant 2082), w: 1 = one specular lobe
   // at full weight instead of the two-lobe blend (notes 1602-1606; for comparisons).
   vec4 switches;
+  // Ambient SSS from the probe's SH (notes 3135-3163): x: 1 = on (for draws with SH4
+  // transmittance), y: bands of the product, 1 = SH1 (the ambient term alone) or 2 = SH4 x SH4;
+  // z: strength (>= 0); w: unused. Adds to the diffuse, before SSS:
+  //   probeScale * albedo / pi * translucency.rgb * z * sum_{i < y^2} L_i c_i
+  vec4 ambientSss;
 };
 
 IRA_SHARED_END

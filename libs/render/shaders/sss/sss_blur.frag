@@ -39,6 +39,9 @@ vec3 blur(ivec2 p, vec4 centre) {
   float jitterFactor = sss.params.z;
   bool rotate = sss.params2.y > 0.5;
   float angle = tileAngle(p);
+  // [POST] T2x (notes 3850-3870): while temporal AA is on, odd frames turn the axes by 45
+  // degrees, halfway between the even frame's two axes, so the resolve averages four axes.
+  angle += 0.78539816 * frame.temporal.params.x * frame.temporal.params.y;
   mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
   vec3 sum = centre.rgb * sss.taps[0].rgb;
   uint count = uint(sss.params.x + 0.5);

@@ -22,6 +22,8 @@ namespace ira::render {
 
 struct EyePass::Impl {
   std::array<EyeParams, kMaxEyes> eyes;
+  EyeSsrParams ssr;
+  detail::FullscreenPipeline copy;  // hdr -> hdrScratch for the screen-space reflections
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;
@@ -114,6 +116,8 @@ PassResources EyePass::resources() const {
   return {{"depth", "hdr", "specular", "albedo"}, {"hdr", "specular", "albedo"}};
 }
 
+EyeSsrParams& EyePass::ssr() { return impl_->ssr; }
+
 EyeParams& EyePass::eye(int index) {
   IRA_CHECK(index >= 0 && index < kMaxEyes, "EyePass::eye: index " + std::to_string(index));
   return impl_->eyes[std::size_t(index)];
@@ -137,7 +141,9 @@ Status EyePass::prepare(VulkanContext& ctx, const FrameTargets&) {
                     .add(11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment)
                     .add(12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment)
                     .add(13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment)
+                    .add(24, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment)
                     .build(ctx);
+  m.copy = detail::createFullscreenPipeline(ctx, "tear_copy.frag", kHdrFormat);
   m.layout = createPipelineLayout(ctx, {m.setLayout}, {{both, 0, sizeof(gpu::DrawConstants)}});
   m.pipeline = createGraphicsPipeline(
       ctx, detail::meshPipelineDesc("mesh_eye.frag", {kHdrFormat, kSpecularFormat, kAlbedoFormat},
@@ -235,7 +241,21 @@ void EyePass::record(FrameContext& frame) {
     data.eyes[i] = toGpu(m.eyes[std::size_t(i)], caustics,
                          m.haveReflectionOcclusion[std::size_t(i)]);
   }
+  const EyeSsrParams& ssr = m.ssr;
+  const bool ssrOn = ssr.enabled && ssr.strength > 0.0f && ssr.maxDistance > 0.0f;
+  data.ssr = {ssrOn ? std::clamp(ssr.strength, 0.0f, 1.0f) : 0.0f, std::max(ssr.maxDistance, 1e-3f),
+              std::max(ssr.thickness, 1e-3f), float(std::clamp(ssr.steps, 1, 128))};
+  data.ssrFade = {std::max(ssr.edgeFade, 1e-4f), std::clamp(ssr.fadeStart, 0.0f, 0.999f),
+                  float(std::clamp(ssr.refineSteps, 0, 8)), 0.0f};
   std::memcpy(m.eyeBuffer.mapped, &data, sizeof(data));  // the previous frame has finished
+
+  // The scene the reflections see: the forward pass's hdr, copied (the eyes draw into hdr).
+  const GpuImage* ssrScene = frame.brdfLut;  // a never-read stand-in while SSR is off
+  if (ssrOn) {
+    detail::drawFullscreen(frame, m.copy, frame.targets.hdr, frame.targets.hdrScratch);
+    transitionImage(frame.cmd, frame.targets.hdrScratch, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    ssrScene = &frame.targets.hdrScratch;
+  }
 
   GpuImage* targets[] = {&frame.targets.hdr, &frame.targets.specular, &frame.targets.albedo};
   detail::beginMeshRendering(frame, targets, false);
@@ -259,6 +279,7 @@ void EyePass::record(FrameContext& frame) {
         .image(11, sampled, m.causticAmbient.view, frame.clampSampler, read)
         .image(12, sampled, m.reflectionOcclusion[0].view, frame.clampSampler, read)
         .image(13, sampled, m.reflectionOcclusion[1].view, frame.clampSampler, read)
+        .image(24, sampled, ssrScene->view, frame.pointSampler, read)
         .push(frame.ctx, frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.layout);
     gpu::DrawConstants constants;
     constants.model = item->model;
@@ -284,6 +305,8 @@ void EyePass::release(VulkanContext& ctx) {
   m.pipeline = VK_NULL_HANDLE;
   m.layout = VK_NULL_HANDLE;
   m.setLayout = VK_NULL_HANDLE;
+  detail::destroyFullscreenPipeline(ctx, m.copy);
+  m.copy = {};
   destroyBuffer(ctx, m.eyeBuffer);
   for (GpuImage* image : {&m.iris, &m.sclera, &m.causticAtlas, &m.causticAmbient,
                           &m.reflectionOcclusion[0], &m.reflectionOcclusion[1]}) {

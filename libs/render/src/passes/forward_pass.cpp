@@ -20,11 +20,11 @@ class ForwardPass final : public Pass {
   Status prepare(VulkanContext& ctx, const FrameTargets&) override {
     if (pipeline_) return {};
     layout_ = detail::createMeshLayout(ctx);
-    pipeline_ = createGraphicsPipeline(
-        ctx, detail::meshPipelineDesc("mesh_forward.frag",
-                                      {kHdrFormat, kSpecularFormat, kAlbedoFormat},
-                                      VK_COMPARE_OP_LESS_OR_EQUAL, VK_CULL_MODE_BACK_BIT,
-                                      layout_.pipeline));
+    GraphicsPipelineDesc desc = detail::meshPipelineDesc(
+        "mesh_forward.frag", {kHdrFormat, kSpecularFormat, kAlbedoFormat},
+        VK_COMPARE_OP_LESS_OR_EQUAL, VK_CULL_MODE_BACK_BIT, layout_.pipeline);
+    desc.vertexShader = "mesh_forward_skin.vert";  // [SKIN] + per-vertex SH4 (20), stress (16)
+    pipeline_ = createGraphicsPipeline(ctx, desc);
     GraphicsPipelineDesc background;
     background.vertexShader = "post_fullscreen.vert";
     background.fragmentShader = "mesh_background.frag";

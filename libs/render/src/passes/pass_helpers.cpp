@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "ira/core/check.h"  // [STRESS]
 #include "ira/render/gpu_mesh.h"
 #include "ira/render/vk/barriers.h"
 #include "ira/render/vk/descriptors.h"
@@ -43,6 +44,15 @@ MeshLayout createMeshLayout(VulkanContext& ctx) {
                         VK_SHADER_STAGE_FRAGMENT_BIT)
                    // [POST] bindings 12-13
                    // [SSS] bindings 14-15
+                   // [STRESS] bindings 16-19 (stress_data.h)
+                   .add(gpu::kBindingStressVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT)
+                   .add(gpu::kBindingStressNormal, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)
+                   .add(gpu::kBindingStressAlbedo, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)
+                   .add(gpu::kBindingStressDisplacement, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                        VK_SHADER_STAGE_FRAGMENT_BIT)
+                   // [SKIN] binding 20: SH4 transmittance per render vertex (vertex stage)
+                   .add(gpu::kBindingShTransmittance, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                        VK_SHADER_STAGE_VERTEX_BIT)
                    .build(ctx);
   layout.pipeline =
       createPipelineLayout(ctx, {layout.set}, {{both, 0, sizeof(gpu::DrawConstants)}});
@@ -111,10 +121,17 @@ void setViewport(VkCommandBuffer cmd, std::uint32_t width, std::uint32_t height)
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
+// [STRESS]
+void writeStressVertices(PushDescriptorWriter& writer, const DrawItem& item) {
+  IRA_CHECK(item.material && item.material->stressVertices, "draw item without a stress buffer (Renderer::addMesh sets it)");
+  writer.buffer(gpu::kBindingStressVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *item.material->stressVertices);
+}
+
 void drawItems(FrameContext& frame, const MeshLayout& layout, bool withMaterial) {
   PushDescriptorWriter writer;
   for (const DrawItem& item : frame.draws) {
     writer.buffer(gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame.frameBuffer);
+    writeStressVertices(writer, item);  // [STRESS] binding 16 (mesh_forward.vert)
     if (withMaterial) {
       const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
       writer.image(gpu::kBindingAlbedo, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -144,6 +161,17 @@ void drawItems(FrameContext& frame, const MeshLayout& layout, bool withMaterial)
                    frame.targets.ao.view, frame.pointSampler, read);
       // [POST] bindings 12-13
       // [SSS] bindings 14-15
+      // [STRESS] bindings 17-19: the stress map sets (2D arrays)
+      writer.image(gpu::kBindingStressNormal, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                   item.material->stressNormal->view, frame.linearSampler, read);
+      writer.image(gpu::kBindingStressAlbedo, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                   item.material->stressAlbedo->view, frame.linearSampler, read);
+      writer.image(gpu::kBindingStressDisplacement, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                   item.material->stressDisplacement->view, frame.linearSampler, read);
+      // [SKIN] binding 20: the mesh's SH4 transmittance, or its vertex buffer (never read)
+      writer.buffer(gpu::kBindingShTransmittance, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                    item.material->shTransmittance ? *item.material->shTransmittance
+                                                   : item.mesh->vertices);
     }
     writer.push(frame.ctx, frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.pipeline);
     gpu::DrawConstants constants;

@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "ira/render/frame_context.h"
+#include "ira/render/vk/descriptors.h"  // [STRESS]
 #include "ira/render/vk/pipeline.h"
 
 namespace ira::render::detail {
@@ -24,6 +25,11 @@ void destroyMeshLayout(VulkanContext& ctx, MeshLayout& layout);
 // Binds vertex/index buffers, pushes descriptors (frame UBO, and the material maps when
 // `withMaterial`) and constants, and draws every item.
 void drawItems(FrameContext& frame, const MeshLayout& layout, bool withMaterial);
+
+// [STRESS] Writes binding kBindingStressVertices (the storage buffer read by
+// gl_VertexIndex in the forward pass's vertex stage, mesh_forward_skin.vert) of `item`.
+// Contract: item.material->stressVertices set (Renderer::addMesh does).
+void writeStressVertices(PushDescriptorWriter& writer, const DrawItem& item);
 
 // The pipeline of a pass that draws the scene's meshes with mesh_forward.vert over the Z
 // pre-pass depth (depth tested with `depthCompare`, not written): vertex streams of GpuMesh,

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ira/render/shading/smaa_area_texture.h"
+#include "ira/render/shading/smaa_search_texture.h"
 #include "ira/render/vk/barriers.h"
 #include "ira/render/vk/sampler.h"
 #include "ira/render/vk/transfer.h"
@@ -22,6 +23,7 @@ constexpr VkFormat kAreaFormat = VK_FORMAT_R32G32_SFLOAT;
 
 struct Push {
   gpu::vec4 params;
+  gpu::vec4 params2;  // smaa_weights.frag: corner rounding; smaa_resolve.frag: history filter
 };
 
 class SmaaPassImpl final : public SmaaPass {
@@ -38,7 +40,7 @@ class SmaaPassImpl final : public SmaaPass {
       edgesPipeline_ = detail::createPostPipeline(ctx, "smaa_edges.frag", {kEdgesFormat}, 1,
                                                   sizeof(Push));
       weightsPipeline_ = detail::createPostPipeline(ctx, "smaa_weights.frag", {kWeightsFormat},
-                                                    2, sizeof(Push));
+                                                    4, sizeof(Push));
       blendPipeline_ =
           detail::createPostPipeline(ctx, "smaa_blend.frag", {kLdrFormat}, 2, sizeof(Push));
       resolvePipeline_ = detail::createPostPipeline(
@@ -59,6 +61,15 @@ class SmaaPassImpl final : public SmaaPass {
         std::memcpy(bytes.data() + i * sizeof(pair), pair, sizeof(pair));
       }
       IRA_TRY(uploadImage(ctx, area_, bytes));
+      const shading::SmaaSearchTexture search = shading::makeSmaaSearchTexture();
+      ImageDesc searchDesc;
+      searchDesc.width = std::uint32_t(search.texels.size());
+      searchDesc.height = 1;
+      searchDesc.format = VK_FORMAT_R32_SFLOAT;
+      IRA_TRY_ASSIGN(search_, createImage(ctx, searchDesc));
+      std::vector<std::byte> searchBytes(search.texels.size() * sizeof(float));
+      std::memcpy(searchBytes.data(), search.texels.data(), searchBytes.size());
+      IRA_TRY(uploadImage(ctx, search_, searchBytes));
     }
     releaseImages(ctx);
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
@@ -105,8 +116,16 @@ class SmaaPassImpl final : public SmaaPass {
     weights.params = {float(steps), float(shading::kSmaaMaxDistance),
                       float(jittered ? shading::smaaSubsampleLayer(jy) : 0),
                       float(jittered ? shading::smaaSubsampleLayer(jx) : 0)};
+    // > 1: corner detection off (smaa_weights.frag).
+    weights.params2 = {
+        params_.cornerDetection ? std::clamp(params_.cornerRounding, 0.0f, 1.0f) : 2.0f,
+        params_.searchTexture ? 1.0f : 0.0f, float(shading::kSmaaSearchEntries - 1), 0.0f};
     detail::drawPost(frame, weightsPipeline_,
-                     {{&edges_, frame.pointSampler}, {&area_, frame.pointSampler}}, {&weights_},
+                     {{&edges_, frame.pointSampler},
+                      {&area_, frame.pointSampler},
+                      {&search_, frame.pointSampler},
+                      {&edges_, linearClamp_}},
+                     {&weights_},
                      &weights);
     const float data = params_.antialiasData ? 1.0f : 0.0f;
     if (params_.mode == SmaaMode::k1x) {
@@ -123,6 +142,8 @@ class SmaaPassImpl final : public SmaaPass {
       resolve.params = {params_.reprojectionWeight,
                         params_.enhancedReprojection ? params_.enhancedWeight : -1.0f,
                         historyValid_ ? 1.0f : 0.0f, data + 2.0f * linear};
+      resolve.params2 = {params_.historyFilter == SmaaHistoryFilter::kCatmullRom ? 1.0f : 0.0f,
+                         0.0f, 0.0f, 0.0f};
       detail::drawPost(frame, resolvePipeline_,
                        {{&t.ldr, frame.pointSampler},
                         {&weights_, frame.pointSampler},
@@ -143,6 +164,7 @@ class SmaaPassImpl final : public SmaaPass {
     detail::destroyPostPipeline(ctx, resolvePipeline_);
     destroySampler(ctx, linearClamp_);
     destroyImage(ctx, area_);
+    destroyImage(ctx, search_);
     releaseImages(ctx);
   }
 
@@ -159,7 +181,7 @@ class SmaaPassImpl final : public SmaaPass {
   SmaaParams params_;
   detail::PostPipeline edgesPipeline_, weightsPipeline_, blendPipeline_, resolvePipeline_;
   VkSampler linearClamp_ = VK_NULL_HANDLE;
-  GpuImage area_, edges_, weights_;
+  GpuImage area_, search_, edges_, weights_;
   GpuImage historyColor_[2], historyVelocity_[2];
   bool historyValid_ = false;
 };

@@ -319,7 +319,9 @@ class Parser {
                           "cavity_map", "ao_map", "albedo", "reflectance", "gloss", "specular_scale",
                           "sss_strength", "transmittance_color", "casts_shadow",
                           "bent_normal_map", "microstructure_strength", "microstructure_frequency",
-                          "cavity_strength"}));  // [SKIN]
+                          "cavity_strength", "sh_transmittance", "ambient_sss_strength",  // [SKIN]
+                          "stress_maps", "stress_compression_range", "stress_stretch_range", "stress_blend",
+                          "stress_parallax_scale"}));  // [STRESS]
     SceneMaterial m;
     if (!c.has("name")) return error(c, "name", "required key is missing: every material needs a name");
     IRA_TRY_ASSIGN(m.name, c.get<std::string>("name"));
@@ -357,6 +359,20 @@ class Parser {
                    number(c, "microstructure_strength", m.type == MaterialType::kSkin ? 0.5f : 0.0f, 0.0, 4.0));
     IRA_TRY_ASSIGN(m.microstructureFrequency, number(c, "microstructure_frequency", m.microstructureFrequency, 0.0, 4096.0, true));
     IRA_TRY_ASSIGN(m.cavityStrength, number(c, "cavity_strength", m.cavityStrength, 0.0, 1.0));
+    {  // [SKIN] ambient SSS from SH: "bake" or an `ira bake sh4` CSV
+      IRA_TRY_ASSIGN(const std::string sh, c.getOr<std::string>("sh_transmittance", ""));
+      m.bakeShTransmittance = sh == "bake";
+      if (!m.bakeShTransmittance) {
+        IRA_TRY_ASSIGN(m.shTransmittanceFile, path(c, "sh_transmittance", Need::kFile));
+      }
+      IRA_TRY_ASSIGN(m.ambientSssStrength, number(c, "ambient_sss_strength", m.ambientSssStrength, 0.0));
+    }
+    // [STRESS] stress-blended map sets (docs/stress.md)
+    IRA_TRY_ASSIGN(m.stressMaps, path(c, "stress_maps", Need::kFolder));
+    IRA_TRY_ASSIGN(m.stressCompressionRange, number(c, "stress_compression_range", m.stressCompressionRange, 0.0, 10.0, true));
+    IRA_TRY_ASSIGN(m.stressStretchRange, number(c, "stress_stretch_range", m.stressStretchRange, 0.0, 10.0, true));
+    IRA_TRY_ASSIGN(m.stressBlend, c.getOr<bool>("stress_blend", m.stressBlend));
+    IRA_TRY_ASSIGN(m.stressParallaxScale, number(c, "stress_parallax_scale", m.stressParallaxScale, 0.0, 100.0));
     return m;
   }
 
@@ -625,7 +641,9 @@ class Parser {
   }
 
   Expected<RenderSettings> parseSettings(const Section& c) const {
-    IRA_TRY(checkKeys(c, {"width", "height", "exposure_ev100", "tone_map_placement", "passes", "fps", "sss", "ssao", "skin", "post"}));
+    IRA_TRY(checkKeys(c, {"width", "height", "exposure_ev100", "tone_map_placement", "passes", "fps", "sss", "ssao", "skin", "post",
+                          "eyes",  // [EYES]
+                          "transmittance"}));  // [SKIN] transmittance
     RenderSettings s;
     IRA_TRY_ASSIGN(s.width, c.getOr<int>("width", s.width));
     if (s.width < 1 || s.width > 16384) return error(c, "width", "expected an integer in [1, 16384], got " + std::to_string(s.width));
@@ -659,7 +677,7 @@ class Parser {
       IRA_TRY(checkKeys(q, {"aa", "edge_detection", "bloom_threshold", "bloom_sigma_px", "bloom_intensity",
                             "grain_intensity", "dof_max_radius_px"}));
       PostSettings& x = s.post;
-      IRA_TRY_ASSIGN(x.aa, choice<PostAa>(q, "aa", {"smaa", "t2x"}, {PostAa::kSmaa1x, PostAa::kT2x}, x.aa));
+      IRA_TRY_ASSIGN(x.aa, choice<PostAa>(q, "aa", {"smaa", "t2x", "auto"}, {PostAa::kSmaa1x, PostAa::kT2x, PostAa::kAuto}, x.aa));
       IRA_TRY_ASSIGN(x.edges, choice<PostEdges>(q, "edge_detection", {"luma", "color", "depth"},
                                                 {PostEdges::kLuma, PostEdges::kColor, PostEdges::kDepth}, x.edges));
       IRA_TRY_ASSIGN(x.bloomThreshold, number(q, "bloom_threshold", x.bloomThreshold, 0.0));
@@ -682,10 +700,22 @@ class Parser {
       if (x.blurRadius < 0 || x.blurRadius > 16) return error(q, "blur_radius", "expected an integer in [0, 16], got " + std::to_string(x.blurRadius));
       IRA_TRY_ASSIGN(x.blurSharpness, number(q, "blur_sharpness", x.blurSharpness, 0.0));
     }
+    if (c.has("transmittance")) {  // [SKIN] the shadows pass's transmittance mode
+      IRA_TRY_ASSIGN(const Section q, objectAt(c, "transmittance"));
+      IRA_TRY(checkKeys(q, {"mode", "samples"}));
+      using shading::TransmittanceMode;
+      IRA_TRY_ASSIGN(s.transmittanceMode, choice<TransmittanceMode>(q, "mode", {"off", "single", "multi"},
+                                                                    {TransmittanceMode::kOff, TransmittanceMode::kSingle, TransmittanceMode::kMulti},
+                                                                    s.transmittanceMode));
+      IRA_TRY_ASSIGN(s.transmittanceSamples, q.getOr<int>("samples", s.transmittanceSamples));
+      const int n = s.transmittanceSamples;
+      if (n != 1 && n != 2 && n != 4 && n != 8 && n != 16) return error(q, "samples", "expected 1, 2, 4, 8 or 16, got " + std::to_string(n));
+    }
     if (c.has("skin")) {  // [SKIN] docs/skin.md
       IRA_TRY_ASSIGN(const Section q, objectAt(c, "skin"));
       IRA_TRY(checkKeys(q, {"ssao", "baked_ao", "specular_occlusion_power", "ao_mode", "color_bleed_strength",
-                            "ao_saturation", "variance_to_gloss", "bent_normals", "cavity_in_fresnel", "two_lobes"}));
+                            "ao_saturation", "variance_to_gloss", "bent_normals", "cavity_in_fresnel", "two_lobes",
+                            "ambient_sss", "ambient_sss_bands", "ambient_sss_strength"}));
       SkinSettings& x = s.skin;
       IRA_TRY_ASSIGN(x.ssao, q.getOr<bool>("ssao", x.ssao));
       IRA_TRY_ASSIGN(x.bakedAo, q.getOr<bool>("baked_ao", x.bakedAo));
@@ -701,6 +731,17 @@ class Parser {
       IRA_TRY_ASSIGN(x.bentNormals, q.getOr<bool>("bent_normals", x.bentNormals));
       IRA_TRY_ASSIGN(x.cavityInFresnel, q.getOr<bool>("cavity_in_fresnel", x.cavityInFresnel));
       IRA_TRY_ASSIGN(x.twoLobes, q.getOr<bool>("two_lobes", x.twoLobes));
+      IRA_TRY_ASSIGN(x.ambientSss, q.getOr<bool>("ambient_sss", x.ambientSss));
+      IRA_TRY_ASSIGN(x.ambientSssBands, q.getOr<int>("ambient_sss_bands", x.ambientSssBands));
+      if (x.ambientSssBands != 1 && x.ambientSssBands != 2) return error(q, "ambient_sss_bands", "expected 1 (SH1) or 2 (SH4), got " + std::to_string(x.ambientSssBands));
+      IRA_TRY_ASSIGN(x.ambientSssStrength, number(q, "ambient_sss_strength", x.ambientSssStrength, 0.0));
+    }
+    if (c.has("eyes")) {  // [EYES] docs/eyes.md (ira/render/eye_settings.h)
+      IRA_TRY_ASSIGN(const Section q, objectAt(c, "eyes"));
+      IRA_TRY(parseEyeSettings(q, s.eyes));
+      // path() caches the data folder, hence not const; parseSettings is.
+      IRA_TRY_ASSIGN(s.eyes.causticsAtlas,
+                     const_cast<Parser*>(this)->path(q, "caustics_atlas", Need::kFile));
     }
     if (c.has("sss")) {  // [SSS] docs/sss.md
       IRA_TRY_ASSIGN(const Section q, objectAt(c, "sss"));

@@ -44,6 +44,16 @@ class Writer {
     j["microstructure_strength"] = m.microstructureStrength;                    // [SKIN]
     j["microstructure_frequency"] = m.microstructureFrequency;                  // [SKIN]
     j["cavity_strength"] = m.cavityStrength;                                    // [SKIN]
+    if (m.bakeShTransmittance) j["sh_transmittance"] = "bake";                  // [SKIN]
+    if (!m.shTransmittanceFile.empty()) j["sh_transmittance"] = path(m.shTransmittanceFile);
+    j["ambient_sss_strength"] = m.ambientSssStrength;                           // [SKIN]
+    if (!m.stressMaps.empty()) {  // [STRESS]
+      j["stress_maps"] = path(m.stressMaps);
+      j["stress_compression_range"] = m.stressCompressionRange;
+      j["stress_stretch_range"] = m.stressStretchRange;
+      j["stress_blend"] = m.stressBlend;
+      j["stress_parallax_scale"] = m.stressParallaxScale;
+    }
     return j;
   }
 
@@ -156,17 +166,24 @@ class Writer {
                    {"ao_mode", kAoModes[static_cast<int>(k.aoMode)]}, {"color_bleed_strength", vec(k.colorBleedStrength)},
                    {"ao_saturation", k.aoSaturation}, {"variance_to_gloss", k.varianceToGloss},
                    {"bent_normals", k.bentNormals}, {"cavity_in_fresnel", k.cavityInFresnel},
-                   {"two_lobes", k.twoLobes}};
+                   {"two_lobes", k.twoLobes}, {"ambient_sss", k.ambientSss},
+                   {"ambient_sss_bands", k.ambientSssBands}, {"ambient_sss_strength", k.ambientSssStrength}};
+    }
+    {  // [SKIN] the shadows pass's transmittance mode
+      static const char* kModes[] = {"off", "single", "multi"};
+      j["transmittance"] = {{"mode", kModes[static_cast<int>(s.transmittanceMode)]},
+                            {"samples", s.transmittanceSamples}};
     }
     {  // [POST]
       const PostSettings& q = s.post;
-      static const char* kAa[] = {"smaa", "t2x"};
+      static const char* kAa[] = {"smaa", "t2x", "auto"};
       static const char* kEdges[] = {"luma", "color", "depth"};
       j["post"] = {{"aa", kAa[static_cast<int>(q.aa)]}, {"edge_detection", kEdges[static_cast<int>(q.edges)]},
                    {"bloom_threshold", q.bloomThreshold}, {"bloom_sigma_px", q.bloomSigmaPx},
                    {"bloom_intensity", q.bloomIntensity}, {"grain_intensity", q.grainIntensity},
                    {"dof_max_radius_px", q.dofMaxRadiusPx}};
     }
+    j["eyes"] = eyeSettingsJson(s.eyes);  // [EYES]
     {  // [SSS]
       static const char* kJitter[] = {"separable", "jittered", "hybrid"};
       static const char* kTexturing[] = {"post", "pre", "sqrt"};

@@ -1,5 +1,7 @@
 #include "ira/render/skin_settings.h"
 
+#include <algorithm>
+
 namespace ira::render {
 
 gpu::SkinFrameData packSkinFrame(const SkinSettings& settings) {
@@ -10,6 +12,9 @@ gpu::SkinFrameData packSkinFrame(const SkinSettings& settings) {
                      settings.colorBleedStrength.z(), settings.aoSaturation};
   data.switches = {settings.varianceToGloss ? 1.0f : 0.0f, settings.bentNormals ? 1.0f : 0.0f,
                    settings.cavityInFresnel ? 1.0f : 0.0f, settings.twoLobes ? 0.0f : 1.0f};
+  data.ambientSss = {settings.ambientSss ? 1.0f : 0.0f,
+                     settings.ambientSssBands == 1 ? 1.0f : 2.0f,
+                     std::max(settings.ambientSssStrength, 0.0f), 0.0f};
   return data;
 }
 

@@ -25,6 +25,13 @@ struct GpuMaterial {
   const GpuImage* occlusion = nullptr;       // [SKIN] r: AO, g: cavity (binding 9)
   const GpuImage* bentNormal = nullptr;      // [SKIN] tangent-space bent normals (binding 10)
   const GpuImage* microstructure = nullptr;  // [SKIN] tiled detail normal + variance (binding 8)
+  const Buffer* shTransmittance = nullptr;   // [SKIN] SH4 per render vertex (binding 20) or null
+  // [STRESS] bindings 16-19 (stress_data.h): the per-vertex stress buffer (the renderer's
+  // stand-in, header z = 0, without stress maps) and the map-set arrays (or 1x1 stand-ins).
+  const Buffer* stressVertices = nullptr;
+  const GpuImage* stressNormal = nullptr;
+  const GpuImage* stressAlbedo = nullptr;
+  const GpuImage* stressDisplacement = nullptr;
   gpu::vec4 albedoFactor;
   gpu::vec4 material;  // DrawConstants::material
   gpu::vec4 skin;          // DrawConstants::skin

@@ -3,8 +3,12 @@
 // the GPU when the mesh is added; a missing map is a 1×1 default (white albedo, flat normal,
 // white spec-gloss), so the factors alone describe an untextured material.
 
+#include <array>
+#include <span>
+
 #include "ira/core/math.h"
 #include "ira/image/image.h"
+#include "ira/render/stress_material.h"  // [STRESS]
 
 namespace ira::render {
 
@@ -38,6 +42,15 @@ struct Material {
   float microstructureStrength = 0.0f;   // tiled detail normal xy scale; 0 = off (notes 1700-1741)
   float microstructureFrequency = 64.0f; // detail tiles per UV unit
   float cavityStrength = 1.0f;           // [0,1]: F0 *= mix(1, cavity, strength) (notes 2084)
+  // [STRESS] rest / compression / stretch map sets blended by the run-time vertex stress
+  // (stress_material.h, docs/stress.md); none by default.
+  StressMaterial stress;
+  // [SKIN] Ambient SSS from SH (notes 3135-3163, SkinSettings::ambientSss): the baked SH4
+  // transmittance per mesh vertex (#V of the mesh given to addMesh, or empty = none; order Y00,
+  // y, z, x in object space: bake::vertexShTransmittance, `ira bake sh4`), and its strength
+  // (>= 0; 0 = off). Also needs a transmittanceColor. Valid only during Renderer::addMesh.
+  std::span<const std::array<float, 4>> shTransmittance;
+  float ambientSssStrength = 1.0f;
 };
 
 }  // namespace ira::render

@@ -30,6 +30,9 @@
 namespace ira::render {
 
 class VulkanContext;
+namespace detail {
+struct GpuStressInstance;  // [STRESS] stress/stress_upload.h
+}
 
 struct RendererParams {
   std::uint32_t width = 256;   // pixels, > 0
@@ -79,6 +82,12 @@ class Renderer {
   void setVisible(std::uint32_t instance, bool visible);
   std::size_t instanceCount() const { return instances_.size(); }
   GpuMesh& gpuMesh(std::uint32_t instance);
+  // [STRESS] An instance added with stress maps (Material::stress, docs/stress.md): its stress
+  // buffer (gpu::StressHeader + one float per render vertex, stress_data.h), written every frame
+  // by GpuStressDeformer in a compute step; and the blend switch (off = the rest set only).
+  // Contract: instance < instanceCount() and it was added with stress maps.
+  Buffer& stressBuffer(std::uint32_t instance);
+  Status setStressEnabled(std::uint32_t instance, bool enabled);
 
   // Records `step` every frame in the "deform" pass, before the Z pre-pass (e.g. GpuBlendshapes
   // ::record then GpuMeshDeformer::record on gpuMesh(i)). Objects it uses must outlive the
@@ -134,6 +143,7 @@ class Renderer {
   float probeIntensity_ = 0.0f;
   std::uint32_t probeMips_ = 0;
   std::vector<std::unique_ptr<Instance>> instances_;
+  std::unique_ptr<detail::GpuStressInstance> defaultStress_;  // [STRESS] stand-ins
   FrameStats stats_;
   std::uint64_t frameIndex_ = 0;
   bool rendered_ = false;

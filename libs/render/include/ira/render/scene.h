@@ -27,6 +27,8 @@
 #include "ira/render/passes/ssao_params.h"  // [SKIN]
 #include "ira/render/passes/post_settings.h"  // [POST]
 #include "ira/render/skin_settings.h"        // [SKIN]
+#include "ira/render/eye_settings.h"         // [EYES]
+#include "ira/render/shading/transmittance.h"  // [SKIN] settings.transmittance
 #include "ira/core/error.h"
 #include "ira/core/math.h"
 
@@ -118,6 +120,23 @@ struct SceneMaterial {
   float microstructureStrength = 0.0f;
   float microstructureFrequency = 48.0f;
   float cavityStrength = 1.0f;
+  // [SKIN] Ambient SSS from SH (docs/skin.md, notes 3135-3163): "sh_transmittance" is "bake"
+  // (bake::vertexShTransmittance per drawn mesh at load, against that mesh) or an `ira bake sh4`
+  // CSV (one row per vertex of the one mesh drawn with this material); absent = none.
+  // "ambient_sss_strength" >= 0 (Material::ambientSssStrength, default 1).
+  bool bakeShTransmittance = false;
+  std::filesystem::path shTransmittanceFile;
+  float ambientSssStrength = 1.0f;
+  // [STRESS] docs/stress.md: the folder `ira stress extract` wrote ("stress_maps"; its
+  // {rest,compression,stretch}_{normal,albedo,displacement}.exr), the log units of edge-length
+  // stress for the full compression / stretch sets ("stress_compression_range",
+  // "stress_stretch_range", > 0, default 0.15), the blend switch ("stress_blend", true; false =
+  // rest set only) and the parallax scale ("stress_parallax_scale", >= 0, 1; 0 = no parallax).
+  std::filesystem::path stressMaps;
+  float stressCompressionRange = 0.15f;
+  float stressStretchRange = 0.15f;
+  bool stressBlend = true;
+  float stressParallaxScale = 1.0f;
 
   bool operator==(const SceneMaterial&) const = default;
 };
@@ -238,8 +257,14 @@ struct RenderSettings {
   RenderPasses passes;
   SsaoParams ssao;   // [SKIN] ("ssao": the ssao pass parameters; on/off is passes.ssao)
   SkinSettings skin;  // [SKIN] ("skin": occlusion variants and switches, docs/skin.md)
+  // [SKIN] "transmittance": {"mode": "off" | "single" | "multi", "samples": 1 | 2 | 4 | 8 | 16}:
+  // the shadows pass's transmittance mode (docs/shadows.md), e.g. for the single vs multi-sample
+  // comparison of `ira demo`; defaults = ShadowParams's.
+  shading::TransmittanceMode transmittanceMode = shading::TransmittanceMode::kMulti;
+  int transmittanceSamples = 4;
   SssParams sss;  // [SSS] ("sss": profile and pass parameters, docs/sss.md); on/off is passes.sss
   PostSettings post;  // [POST] ("post": AA mode, bloom, grain, DoF radius; docs/post.md)
+  EyeSettings eyes;  // [EYES] ("eyes": refraction, wetness, redness, SSR, caustics; docs/eyes.md)
   float fps = 30.0f;  // playback rate of performances (> 0)
 
   bool operator==(const RenderSettings&) const = default;

@@ -2,7 +2,8 @@
 // Per-frame switches of the skin detail and occlusion shading (FrameInput::skin), packed into
 // FrameData::skin (shaders/shared/skin_data.h). Per-material parameters (microstructure, cavity,
 // AO / bent normal maps) are in Material. docs/skin.md.
-// Based on: notes 1792-1830 (variance to gloss), 2041-2098 (cavity), 2114-2316 (occlusion).
+// Based on: notes 1792-1830 (variance to gloss), 2041-2098 (cavity), 2114-2316 (occlusion),
+// 3135-3163 (ambient SSS from SH).
 
 #include "frame_data.h"
 #include "ira/core/math.h"
@@ -28,6 +29,14 @@ struct SkinSettings {
   // false: one Blinn-Phong lobe at full weight instead of the notes' 85 % / 15 % pair (notes
   // 1602-1606), for the one-lobe vs two-lobe comparison.
   bool twoLobes = true;
+  // Ambient SSS from SH (notes 3135-3163): materials with baked SH4 transmittance
+  // (Material::shTransmittance) add probeScale * albedo / pi * transmittance colour * strength *
+  // sum_i L_i c_i (probe radiance SH L, transmittance SH c) to the diffuse, before SSS.
+  // bands 1: SH1, "just taking the ambient term" (the notes' choice when the light is not very
+  // directional); 2: SH4 x SH4. Off, or a mesh without SH data: nothing is added.
+  bool ambientSss = true;
+  int ambientSssBands = 2;         // 1 or 2
+  float ambientSssStrength = 1.0f; // >= 0
 
   bool operator==(const SkinSettings&) const = default;
 };

@@ -54,6 +54,22 @@ struct EyeParams {
   float reflectionOcclusionNormalOffset = 0.0066f;
 };
 
+// Screen-space reflections of both eyes (notes 3405-3500; shaders/mesh/eye_ssr.glsl). When on, the
+// pass first copies hdr (the forward pass's colour and 1/depth) into hdrScratch and marches the
+// cornea/sclera reflection vector against it in view space; a hit adds strength * fade * Schlick
+// Fresnel * the hit's colour and scales the probe reflection by 1 - strength * fade. fade = the
+// distance fade (1 up to fadeStart * maxDistance, 0 at maxDistance) times the screen-edge fade.
+struct EyeSsrParams {
+  bool enabled = false;
+  float strength = 1.0f;      // [0, 1]
+  float maxDistance = 4.0f;   // cm along the reflected ray (> 0)
+  float thickness = 0.5f;     // cm: how far behind the stored surface a ray point still hits
+  int steps = 24;             // ray-march steps over maxDistance (1..128)
+  int refineSteps = 4;        // bisection steps after the first hit (0..8)
+  float edgeFade = 0.08f;     // fraction of the screen over which hits fade out at its borders
+  float fadeStart = 0.5f;     // [0, 1): fraction of maxDistance where the distance fade begins
+};
+
 class EyePass : public Pass {
  public:
   static constexpr int kMaxEyes = 2;
@@ -68,6 +84,7 @@ class EyePass : public Pass {
 
   // Contract: 0 <= index < kMaxEyes.
   EyeParams& eye(int index);
+  EyeSsrParams& ssr();
 
   // Maps in the frontal projection (3+ channels, linear). Replaces earlier ones.
   // Errors: empty image, out of memory.

@@ -6,11 +6,13 @@
 
 namespace ira::render {
 
-enum class PostAa { kSmaa1x, kT2x };                  // JSON "smaa", "t2x"
+// JSON "smaa", "t2x", "auto": SMAA T2x when more than one frame is rendered (sequences, and
+// repeated renders of a still, which then converge), SMAA 1x for a single frame.
+enum class PostAa { kSmaa1x, kT2x, kAuto };
 enum class PostEdges { kLuma, kColor, kDepth };       // JSON "luma", "color", "depth"
 
 struct PostSettings {
-  PostAa aa = PostAa::kSmaa1x;          // "aa"
+  PostAa aa = PostAa::kAuto;            // "aa"
   PostEdges edges = PostEdges::kLuma;   // "edge_detection"
   float bloomThreshold = 0.8f;          // "bloom_threshold", >= 0 (BloomParams)
   float bloomSigmaPx = 6.0f;            // "bloom_sigma_px", (0, 16]

@@ -16,8 +16,11 @@
 // come from the tone-mapped image in every order.
 // Both antialias the data buffers too when `antialiasData` (notes 4020-4050): 1/depth in alpha
 // takes the nearest blended pixel; T2x also antialiases the velocity it keeps.
-// Not implemented: diagonal patterns, corner rounding, the search texture (the search walks the
-// edges texel by texel instead), subsample-indexed area textures (T2x reuses the 1x areas).
+// SMAA's corner detection / rounding is implemented (SmaaParams::cornerRounding); T2x reads the
+// areas of its frame's subsample offset (smaa_area_texture.h layers) and the history by
+// Catmull-Rom; the run search reads two edge texels per fetch through the generated search
+// texture (SmaaParams::searchTexture). Not implemented: diagonal patterns, predicated
+// thresholding.
 
 #include <cstdint>
 #include <memory>
@@ -31,6 +34,8 @@ namespace ira::render {
 
 enum class SmaaMode { k1x, kT2x };
 enum class SmaaEdgeMode { kLuma, kColor, kDepth };
+// How the T2x resolve reads the reprojected history colour (smaa_resolve.frag).
+enum class SmaaHistoryFilter { kBilinear, kCatmullRom };
 
 struct SmaaParams {
   SmaaMode mode = SmaaMode::k1x;
@@ -38,13 +43,26 @@ struct SmaaParams {
   float threshold = 0.1f;       // luma / colour edge threshold (SMAA_THRESHOLD), in [0, 1]
   float localContrast = 2.0f;   // SMAA_LOCAL_CONTRAST_ADAPTATION_FACTOR, >= 1
   float depthThreshold = 0.1f;  // relative 1/depth difference of a depth edge
-  int searchSteps = 32;         // pixels searched each way, in [2, kSmaaMaxDistance]
+  // SMAA's corner detection (paper section 3.2): at a real corner of the silhouette (the
+  // crossing edge goes on beyond one pixel) the nearer end's area is scaled by cornerRounding
+  // (SMAA_CORNER_ROUNDING / 100; 0 = sharp corners, 1 = as without detection).
+  bool cornerDetection = true;
+  float cornerRounding = 0.25f;
+  int searchSteps = 32;
+  // Search the runs two edge texels per bilinear fetch, decoded by the generated search texture
+  // (shading/smaa_search_texture.h); false: one texelFetch per texel. Same weights either way
+  // (smaa_search_texture_test).
+  bool searchTexture = true;         // pixels searched each way, in [2, kSmaaMaxDistance]
   float reprojectionWeight = 30.0f;  // SMAA_REPROJECTION_WEIGHT_SCALE (notes 4055)
   // The notes' improvement (4060-4080): w *= enhancedWeight * speed (pixels per frame), which
   // turns velocity weighting off for slow pixels; SMAA_ENHANCED_REPROJECTION_WEIGHT. 0.1 keeps
   // full temporal blending below ~0.1 px/frame of speed difference (smaa_ict_data_test).
   float enhancedWeight = 0.1f;
   bool enhancedReprojection = true;  // false: plain SMAA T2x velocity weighting
+  // Catmull-Rom (bicubic) history: the default, because a bilinear fetch blurs the previous
+  // subsample by the fractional motion and the two jitter positions then no longer cancel
+  // (measured flicker, smaa_ict_data_test / docs/post.md).
+  SmaaHistoryFilter historyFilter = SmaaHistoryFilter::kCatmullRom;
   bool antialiasData = true;         // 1/depth (and T2x velocity) follow the blend
 };
 
