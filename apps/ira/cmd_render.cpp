@@ -257,7 +257,9 @@ render::gpu::GpuLight toGpuLight(const render::SceneLight& light) {
 }
 
 Status runScene(const RenderOptions& options) {
-  IRA_TRY_ASSIGN(render::Scene scene, render::loadScene(*options.scenePath));
+  render::SceneLoadOptions load;  // --data also resolves the scene's data: paths
+  if (options.dataDir) load.dataDir = *options.dataDir;
+  IRA_TRY_ASSIGN(render::Scene scene, render::loadScene(*options.scenePath, load));
   if (!options.performance.empty()) {
     for (render::SceneMesh& m : scene.meshes) {
       if (m.source != render::MeshSource::kFile) m.performance = options.performance;
@@ -302,6 +304,7 @@ Status runScene(const RenderOptions& options) {
     std::vector<std::uint32_t> instances;
     bool eyes = false;  // eyeballs drawn by the "eyes" pass (scene_eyes.h)
     std::vector<std::unique_ptr<render::TearFilmBlend>> tearFilms;  // [EYES] static scenes' wetness
+    std::size_t dryingShapes = 0;  // [EYES] tear-film drying shapes after the kit's expressions
   };
   std::vector<std::unique_ptr<Rig>> rigs;
   auto addInstance = [&](const mesh::Mesh& mesh, std::unique_ptr<LoadedMaterial> material,
@@ -388,8 +391,13 @@ Status runScene(const RenderOptions& options) {
         IRA_TRY_ASSIGN(rig->performance, face::readPerformanceCsv(sceneMesh.performance));
         IRA_TRY_ASSIGN(rig->mapped, face::mapToRig(rig->performance, face::defaultIctMapping(),
                                                    kit.expressionNames));
-        IRA_TRY_ASSIGN(rig->shapes, render::GpuBlendshapes::create(*ctx, kit.neutral.positions,
-                                                                   kit.expressions));
+        // [EYES] with eyes, the tear films' drying shapes ride along (weight 1 - wetness)
+        std::vector<face::SparseDelta> shapes = kit.expressions;
+        if (rig->eyes) {
+          for (face::SparseDelta& drying : tearFilmDryingShapes(kit)) shapes.push_back(std::move(drying));
+        }
+        rig->dryingShapes = shapes.size() - kit.expressions.size();
+        IRA_TRY_ASSIGN(rig->shapes, render::GpuBlendshapes::create(*ctx, kit.neutral.positions, shapes));
         for (std::size_t i = 0; i < parts.size(); ++i) {
           IRA_TRY_ASSIGN(auto deformer,
                          render::GpuMeshDeformer::create(
@@ -493,6 +501,8 @@ Status runScene(const RenderOptions& options) {
                                   face::headPivot(rig->subject.model), pose);
         std::vector<float> weights = pose.expressionWeights;
         weights.resize(rig->subject.model.expressions.size(), 0.0f);
+        weights.resize(weights.size() + rig->dryingShapes,  // [EYES] the films' drying shapes
+                       1.0f - std::clamp(scene.settings.eyes.wetness, 0.0f, 1.0f));
         rig->shapes->setWeights(weights);
         for (std::uint32_t instance : rig->instances) {
           renderer->setTransform(instance, rig->transform * pose.head);
@@ -654,7 +664,7 @@ void addRenderCommand(CLI::App& app) {
   auto* meshOption = cmd->add_option("--mesh", options->meshPath, "OBJ or glTF mesh (cm, +y up)");
   auto* ictOption = cmd->add_flag("--ict", options->ict, "Render the ICT-FaceKit neutral head");
   meshOption->excludes(ictOption);
-  cmd->add_option("--data", options->dataDir, "Shared data folder (for --ict)");
+  cmd->add_option("--data", options->dataDir, "Shared data folder (for --ict and a scene's data: paths)");
   cmd->add_option("--out", options->out, "Output image (PNG, JPEG, EXR)")->required();
   cmd->add_option("--size", options->sizeGiven,
                   "Image size WxH (default: the scene's, or 640x360)");

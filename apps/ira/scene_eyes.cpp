@@ -120,6 +120,18 @@ Expected<std::vector<std::unique_ptr<render::TearFilmBlend>>> setupSceneTearFilm
   return blends;
 }
 
+std::vector<face::SparseDelta> tearFilmDryingShapes(const face::FaceModel& kit) {
+  std::vector<face::SparseDelta> shapes;
+  for (const bool left : {true, false}) {
+    auto eye = face::measureEyeGeometry(kit, kit.neutral.positions, left);
+    if (!eye) continue;
+    auto dry = face::dryTearFilm(kit, kit.neutral.positions, *eye, left);
+    if (!dry) continue;
+    shapes.push_back(render::TearFilmBlend::dryingDelta(kit.neutral.positions, *dry));
+  }
+  return shapes;
+}
+
 std::vector<Vec3f> posedEyePositions(const face::FaceModel& kit, std::span<const float> weights) {
   std::vector<Vec3f> positions = kit.neutral.positions;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;

@@ -51,6 +51,12 @@ Expected<std::vector<std::unique_ptr<render::TearFilmBlend>>> setupSceneTearFilm
     render::VulkanContext& ctx, render::Renderer& renderer, const face::FaceModel& kit,
     std::span<const std::string> parts, std::span<const std::uint32_t> instances, float wetness);
 
+// The drying shapes of the kit's two lacrimal-fluid parts (wet neutral -> face::dryTearFilm), as
+// kit-wide sparse deltas for a rig that already blends the films with the face: weight
+// 1 - wetness each frame (render::TearFilmBlend::dryingDelta). Sides whose eye cannot be measured
+// are left out (0-2 deltas).
+std::vector<face::SparseDelta> tearFilmDryingShapes(const face::FaceModel& kit);
+
 // The neutral with the expression deltas applied to the eyeball parts' vertices only (the rest
 // stays neutral): cheap enough per frame. weights: one per kit expression (missing = 0).
 std::vector<Vec3f> posedEyePositions(const face::FaceModel& kit, std::span<const float> weights);
