@@ -9,6 +9,7 @@
 #include "ira/render/passes/grain_pass.h"
 #include "ira/render/passes/post_order.h"
 #include "ira/render/passes/smaa_pass.h"
+#include "skin_panel.h"  // parseBoolSetting, parseNumberSetting
 
 namespace ira::view {
 
@@ -69,6 +70,69 @@ void drawPostPanel(render::Renderer& renderer) {
   if (ImGui::Combo("tone-map placement", &order, orders, 3)) {
     render::setToneMapOrder(graph, static_cast<render::ToneMapOrder>(order + 1));
   }
+}
+
+Status applyPostSetting(render::Renderer& renderer, std::string_view key, std::string_view value) {
+  render::PassGraph& graph = renderer.passes();
+  const std::string text(value);
+  auto bad = [&](const char* expected) {
+    return Error::invalidInput("--set " + std::string(key) + "=" + text + ": expected " + expected);
+  };
+  auto* smaa = dynamic_cast<render::SmaaPass*>(graph.find("smaa"));
+  auto* dof = dynamic_cast<render::DofPass*>(graph.find("dof"));
+  auto* bloom = dynamic_cast<render::BloomPass*>(graph.find("bloom"));
+  auto* grain = dynamic_cast<render::GrainPass*>(graph.find("grain"));
+  if (smaa == nullptr || dof == nullptr || bloom == nullptr || grain == nullptr) {
+    return Error::invalidInput("--set " + std::string(key) + ": the renderer has no post passes");
+  }
+  render::SmaaParams& s = smaa->params();
+  for (const char* pass : {"smaa", "dof", "bloom", "grain"}) {
+    if (key == std::string("post.") + pass) {
+      IRA_TRY_ASSIGN(const bool on, parseBoolSetting(key, value));
+      graph.setEnabled(pass, on);
+      return {};
+    }
+  }
+  if (key == "post.aa") {
+    if (text == "1x") s.mode = render::SmaaMode::k1x;
+    else if (text == "t2x") s.mode = render::SmaaMode::kT2x;
+    else return bad("1x or t2x");
+  } else if (key == "post.edges") {
+    if (text == "luma") s.edges = render::SmaaEdgeMode::kLuma;
+    else if (text == "color") s.edges = render::SmaaEdgeMode::kColor;
+    else if (text == "depth") s.edges = render::SmaaEdgeMode::kDepth;
+    else return bad("luma, color or depth");
+  } else if (key == "post.corner_detection") {
+    IRA_TRY_ASSIGN(s.cornerDetection, parseBoolSetting(key, value));
+  } else if (key == "post.search_texture") {
+    IRA_TRY_ASSIGN(s.searchTexture, parseBoolSetting(key, value));
+  } else if (key == "post.slow_pixel_weighting") {
+    IRA_TRY_ASSIGN(s.enhancedReprojection, parseBoolSetting(key, value));
+  } else if (key == "post.history") {
+    if (text == "bilinear") s.historyFilter = render::SmaaHistoryFilter::kBilinear;
+    else if (text == "catmull-rom") s.historyFilter = render::SmaaHistoryFilter::kCatmullRom;
+    else return bad("bilinear or catmull-rom");
+  } else if (key == "post.dof_fstop") {
+    IRA_TRY_ASSIGN(const float f, parseNumberSetting(key, value));
+    if (!(f > 0.0f)) return bad("an f-number > 0");
+    dof->params().fStop = f;
+  } else if (key == "post.dof_focus_cm") {
+    IRA_TRY_ASSIGN(const float d, parseNumberSetting(key, value));
+    if (!(d > 0.0f)) return bad("a distance > 0 (cm)");
+    dof->params().focusDistanceCm = d;
+  } else if (key == "post.bloom_intensity") {
+    IRA_TRY_ASSIGN(bloom->params().intensity, parseNumberSetting(key, value));
+  } else if (key == "post.bloom_threshold") {
+    IRA_TRY_ASSIGN(bloom->params().threshold, parseNumberSetting(key, value));
+  } else if (key == "post.grain_intensity") {
+    IRA_TRY_ASSIGN(grain->params().intensity, parseNumberSetting(key, value));
+  } else if (key == "post.tonemap_order") {
+    if (text != "1" && text != "2" && text != "3") return bad("1, 2 or 3");
+    render::setToneMapOrder(graph, static_cast<render::ToneMapOrder>(text[0] - '0'));
+  } else {
+    return Error::invalidInput("--set " + std::string(key) + ": unknown key (post panel)");
+  }
+  return {};
 }
 
 }  // namespace ira::view

@@ -3,6 +3,7 @@
 #include <string_view>
 
 #include "eye_panel.h"  // [EYES]
+#include "post_panel.h"
 #include "skin_panel.h"
 #include "sss_panel.h"
 
@@ -20,6 +21,8 @@ Status applyViewerSettings(render::Renderer& renderer, const std::vector<std::st
       IRA_TRY(applySssSetting(renderer, key, value));
     } else if (key.starts_with("eyes.") || key == "panel.eyes_open") {  // [EYES]
       IRA_TRY(applyEyeSetting(renderer, key, value));
+    } else if (key.starts_with("post.")) {
+      IRA_TRY(applyPostSetting(renderer, key, value));
     } else {
       IRA_TRY(applySkinSetting(renderer, key, value));
     }

@@ -195,6 +195,24 @@ TEST_F(ViewerToggleTest, EyeSettingsChangeTheIctEyes) {
   EXPECT_GT(refraction, 100);
 }
 
+// The post panel's keys: SMAA off changes the ball's silhouette, a strong bloom the whole glow,
+// the tone-map placement what bloom and SMAA see.
+TEST_F(ViewerToggleTest, PostSettingsChangeTheFrame) {
+  std::string log;
+  const image::Image base = shot("post_base", "", &log);
+  ASSERT_FALSE(base.empty()) << log;
+  const image::Image noSmaa = shot("post_no_smaa", "--set post.smaa=false", &log);
+  ASSERT_FALSE(noSmaa.empty()) << log;
+  const image::Image bloom = shot("post_bloom", "--set post.bloom_intensity=2 --set post.bloom_threshold=0", &log);
+  ASSERT_FALSE(bloom.empty()) << log;
+  const int smaa = changedPixels(base, noSmaa), glow = changedPixels(base, bloom);
+  std::printf("viewport pixels changed: SMAA off %d, bloom intensity 2 / threshold 0 %d\n", smaa, glow);
+  EXPECT_GT(smaa, 5);  // 12 measured: the ball is one smooth silhouette
+  EXPECT_GT(glow, 1000);
+  EXPECT_TRUE(shot("post_bad", "--set post.aa=4x", &log).empty());
+  EXPECT_NE(log.find("1x or t2x"), std::string::npos) << log;
+}
+
 TEST_F(ViewerToggleTest, UnknownKeyOrBadValueFails) {
   std::string log;
   EXPECT_TRUE(shot("bad_key", "--set skin.no_such_switch=1", &log).empty());
