@@ -34,7 +34,6 @@ namespace {
 struct SolveOptions {
   fs::path graph;
   fs::path out;
-  std::string method = "gn";
   std::string views;  // comma-separated capture view indices; empty = all
   bool noShape = false, noWrap = false, neutralOnly = false, noKeyframes = false;
   int outer = 6, tweenOuter = 3;
@@ -57,11 +56,6 @@ std::string hours(double s) {
 }
 
 Status runSolve(const SolveOptions& o) {
-  if (o.method == "trws") {
-    return Error::unsupported("--method trws: the Lazy DDMS-TRWS message passing is not implemented; use gn "
-                              "(docs/capture-solve.md)").atField("--method");
-  }
-  if (o.method != "gn") return Error::invalidInput("expected gn or trws, got '" + o.method + "'").atField("--method");
   fs::path ictFolder;
   if (o.ict) {
     ictFolder = *o.ict;
@@ -196,7 +190,7 @@ Status runSolve(const SolveOptions& o) {
 
   nlohmann::json report;
   report["graph"] = fs::absolute(o.graph).string();
-  report["method"] = o.method;
+  report["method"] = "gauss-newton-pcg";
   report["views"] = input.viewIndices;
   report["frames"] = input.graph.frameCount;
   report["vertices"] = input.mesh.size();
@@ -274,7 +268,6 @@ void addCaptureSolveCommand(CLI::App& capture) {
   CLI::App* cmd = capture.add_subcommand("solve", "Track the artist mesh through a capture's flow graph (resumable)");
   cmd->add_option("graph", s.graph, "Flow-graph folder of `ira capture graph --full`")->required();
   cmd->add_option("--out", s.out, "Output folder")->required();
-  cmd->add_option("--method", s.method, "gn (Gauss-Newton + PCG) | trws (not implemented)")->capture_default_str();
   cmd->add_option("--views", s.views, "Capture views to use, e.g. 2,3 (default all)");
   cmd->add_flag("--no-shape", s.noShape, "Ablation: lambda = 0 (no differential shape term)");
   cmd->add_flag("--no-wrap", s.noWrap, "Ablation: zeta = 0 (no shrink-wrap to the scans)");

@@ -12,8 +12,9 @@
 // distance of x_i^q to the head-space ray through the flowed point:
 //   (x^q - x^p - f)^T F (x^q - x^p - f),  f = (I - r r^T)(R_q^T (c - t_q) - x^p),
 //   F = v_p^c tau_pq^c (I - r r^T + eps I) / |C|.
-// The factor min(1, det(Sigma)^(-1/3)) of (4) is 1 here (every estimate is complete; the lazy
-// belief weighting of TRW-S is not implemented, docs/capture-solve.md). The graph stores flows in
+// The factor min(1, det(Sigma)^(-1/3)) of (4) is taken as 1: it weights the partial beliefs of
+// the paper's TRW-S, and this Gauss-Newton solve has a complete estimate of every pose
+// (docs/capture-solve.md, "Minimisation"). The graph stores flows in
 // one direction only (static -> frame, f -> f+1); E_corr^qp uses the same flow inverted by a
 // fixed-point search (u_p = u_q - f(u_p)), rejected where it does not converge to 0.5 px.
 // Soft visibility v: the vertex's z-buffer visibility in the current estimate (face mesh

@@ -19,8 +19,9 @@
 // SMAA's corner detection / rounding is implemented (SmaaParams::cornerRounding); T2x reads the
 // areas of its frame's subsample offset (smaa_area_texture.h layers) and the history by
 // Catmull-Rom; the run search reads two edge texels per fetch through the generated search
-// texture (SmaaParams::searchTexture). Not implemented: diagonal patterns, predicated
-// thresholding.
+// texture (SmaaParams::searchTexture). Absent from this pass (issue 7 stays open for them):
+// SMAA's diagonal patterns (the diagonal search and the diagonal half of the area texture), so
+// diagonal edges are reconstructed as runs of short orthogonal steps; predicated thresholding.
 
 #include <cstdint>
 #include <memory>
