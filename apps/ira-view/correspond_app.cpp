@@ -8,20 +8,16 @@
 #include <memory>
 #include <vector>
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <imgui_impl_glfw.h>
-#include <imgui_impl_vulkan.h>
 
 #include "ira/image/color.h"
-#include "ira/image/image_io.h"
 #include "ira/render/gpu_mesh.h"
 #include "ira/render/renderer.h"
 #include "ira/render/vk/transfer.h"
 #include "ira/render/vk/vulkan_context.h"
+#include "host_buffer.h"
+#include "imgui_window.h"
 #include "orbit_camera.h"
-#include "present_context.h"
 #include "viewer_scene.h"
 
 namespace ira::view {
@@ -29,67 +25,6 @@ namespace {
 
 constexpr float kPanelWidth = 340.0f;
 constexpr std::uint32_t kPreview3d = 512;  // offscreen 3D render size, pixels
-
-Status vkStatus(VkResult result, const char* what) {
-  if (result == VK_SUCCESS) return {};
-  return Error::io(std::string(what) + " failed (VkResult " + std::to_string(int(result)) + ")");
-}
-#define IRA_CORR_VK(call) IRA_TRY(vkStatus((call), #call))
-
-void checkImGuiVk(VkResult result) {
-  if (result != VK_SUCCESS) std::cerr << "ira-view correspond: ImGui Vulkan call failed: " << result << "\n";
-}
-
-void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to) {
-  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  b.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
-  b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
-                       nullptr, 1, &b);
-}
-
-// A host-visible, mapped buffer on the presentation device.
-struct HostBuffer {
-  const PresentContext* pc = nullptr;
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  void* mapped = nullptr;
-  VkDeviceSize size = 0;
-  void destroy() {
-    if (buffer) vkDestroyBuffer(pc->device(), buffer, nullptr);
-    if (memory) vkFreeMemory(pc->device(), memory, nullptr);
-    buffer = VK_NULL_HANDLE;
-    memory = VK_NULL_HANDLE;
-    mapped = nullptr;
-  }
-};
-
-Status createHostBuffer(const PresentContext& pc, VkDeviceSize size, VkBufferUsageFlags usage, HostBuffer& b) {
-  b.destroy();
-  b.pc = &pc;
-  b.size = size;
-  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  info.size = size;
-  info.usage = usage;
-  IRA_CORR_VK(vkCreateBuffer(pc.device(), &info, nullptr, &b.buffer));
-  VkMemoryRequirements req{};
-  vkGetBufferMemoryRequirements(pc.device(), b.buffer, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex =
-      pc.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-  if (alloc.memoryTypeIndex == UINT32_MAX) return Error::unsupported("no host-visible memory");
-  IRA_CORR_VK(vkAllocateMemory(pc.device(), &alloc, nullptr, &b.memory));
-  IRA_CORR_VK(vkBindBufferMemory(pc.device(), b.buffer, b.memory, 0));
-  IRA_CORR_VK(vkMapMemory(pc.device(), b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
-  return {};
-}
 
 // 8-bit sRGB RGB copy of a linear image (1 or >= 3 channels).
 struct Picture {
@@ -226,14 +161,6 @@ class Preview3d {
   float blend_ = -1.0f;
 };
 
-struct GlfwSession {
-  GLFWwindow* window = nullptr;
-  ~GlfwSession() {
-    if (window) glfwDestroyWindow(window);
-    glfwTerminate();
-  }
-};
-
 const char* viewLabel(CorrespondView v) {
   switch (v) {
     case CorrespondView::kDifference: return "difference (x gain)";
@@ -245,24 +172,14 @@ const char* viewLabel(CorrespondView v) {
 }  // namespace
 
 Status runCorrespondApp(CorrespondTool& tool, const CorrespondAppOptions& options) {
-  const char* display = std::getenv("DISPLAY");
-  const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  if ((!display || !*display) && (!wayland || !*wayland)) {
-    return Error::unsupported("no X display: set DISPLAY or run under xvfb-run");
-  }
-  if (!glfwInit()) return Error::unsupported("no X display: set DISPLAY or run under xvfb-run (GLFW init failed)");
-  GlfwSession glfw;
-  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   const std::string title = "ira-view correspond - " + tool.session().source.filename().string() + " -> " +
                             tool.session().target.filename().string();
-  glfw.window = glfwCreateWindow(int(options.width), int(options.height), title.c_str(), nullptr, nullptr);
-  if (!glfw.window) return Error::unsupported("could not create a window on this display");
-
+  IRA_TRY_ASSIGN(auto window, ImGuiWindow::open(title, options.width, options.height, options.validation));
+  PresentContext& pc = window->present();
   render::ContextParams params;
   params.validation = options.validation;
   params.applicationName = "ira-view correspond";
   IRA_TRY_ASSIGN(auto ctx, render::VulkanContext::create(params));
-  IRA_TRY_ASSIGN(auto pc, PresentContext::create(glfw.window, options.validation));
 
   std::string status;
   if (options.updateFirst) {
@@ -272,73 +189,18 @@ Status runCorrespondApp(CorrespondTool& tool, const CorrespondAppOptions& option
   Preview3d preview;
   IRA_TRY(preview.init(*ctx, tool));
 
-  VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
-  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-  poolInfo.maxSets = 16;
-  poolInfo.poolSizeCount = 1;
-  poolInfo.pPoolSizes = &poolSize;
-  VkDescriptorPool imguiPool = VK_NULL_HANDLE;
-  IRA_CORR_VK(vkCreateDescriptorPool(pc->device(), &poolInfo, nullptr, &imguiPool));
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForVulkan(glfw.window, true);
-  ImGui_ImplVulkan_InitInfo init{};
-  init.Instance = pc->instance();
-  init.PhysicalDevice = pc->physicalDevice();
-  init.Device = pc->device();
-  init.QueueFamily = pc->queueFamily();
-  init.Queue = pc->queue();
-  init.DescriptorPool = imguiPool;
-  init.MinImageCount = 2;
-  init.ImageCount = std::max(pc->imageCount(), 2u);
-  init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-  init.CheckVkResultFn = &checkImGuiVk;
-  ImGui_ImplVulkan_Init(&init, pc->renderPass());
-
-  VkCommandBufferAllocateInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  cmdInfo.commandPool = pc->commandPool();
-  cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  cmdInfo.commandBufferCount = 1;
-  VkCommandBuffer cmd = VK_NULL_HANDLE;
-  IRA_CORR_VK(vkAllocateCommandBuffers(pc->device(), &cmdInfo, &cmd));
-  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence = VK_NULL_HANDLE;
-  IRA_CORR_VK(vkCreateFence(pc->device(), &fenceInfo, nullptr, &fence));
-  VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  VkSemaphore acquired = VK_NULL_HANDLE;
-  IRA_CORR_VK(vkCreateSemaphore(pc->device(), &semInfo, nullptr, &acquired));
-  std::vector<VkSemaphore> renderedPerImage;
-  {
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    IRA_CORR_VK(vkBeginCommandBuffer(cmd, &begin));
-    ImGui_ImplVulkan_CreateFontsTexture(cmd);
-    IRA_CORR_VK(vkEndCommandBuffer(cmd));
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd;
-    IRA_CORR_VK(vkQueueSubmit(pc->queue(), 1, &submit, fence));
-    IRA_CORR_VK(vkWaitForFences(pc->device(), 1, &fence, VK_TRUE, UINT64_MAX));
-    IRA_CORR_VK(vkResetFences(pc->device(), 1, &fence));
-    ImGui_ImplVulkan_DestroyFontUploadObjects();
-  }
-
   const Picture sourcePic = toPicture(tool.sourceImage());
   const Picture targetPic = toPicture(tool.targetImage());
   Picture resultPic = toPicture(tool.resultImage());
   Picture preview3dPic;
   bool resultDirty = false, preview3dDirty = true, canvasDirty = true;
-  HostBuffer staging, screenshot;
+  HostBuffer staging;
   std::vector<std::uint8_t> canvas;
   int dragId = -1;
   bool dragSource = false;
   bool autoUpdate = false;
   char savePath[512] = {};
   std::snprintf(savePath, sizeof savePath, "%s", options.sessionPath.string().c_str());
-  Status result;
 
   auto runUpdate = [&]() {
     const Status s = tool.update();
@@ -358,24 +220,18 @@ Status runCorrespondApp(CorrespondTool& tool, const CorrespondAppOptions& option
     preview3dDirty = true;
   };
 
-  for (int frame = 1; !glfwWindowShouldClose(glfw.window); ++frame) {
-    glfwPollEvents();
-    int fbw = 0, fbh = 0;
-    glfwGetFramebufferSize(glfw.window, &fbw, &fbh);
-    if (fbw == 0 || fbh == 0) {
-      glfwWaitEvents();
-      continue;
-    }
-    if (std::uint32_t(fbw) != pc->extent().width || std::uint32_t(fbh) != pc->extent().height) {
-      IRA_TRY(pc->recreateSwapchain());
-      canvasDirty = true;
-    }
-    const VkExtent2D extent = pc->extent();
+  for (int frame = 1; !window->shouldClose(); ++frame) {
+    bool resized = false;
+    IRA_TRY_ASSIGN(const bool visible, window->poll(resized));
+    if (!visible) continue;
+    if (resized) canvasDirty = true;
+    const VkExtent2D extent = pc.extent();
     const int cw = int(extent.width), ch = int(extent.height);
-    const bool bgra = pc->format() == VK_FORMAT_B8G8R8A8_UNORM || pc->format() == VK_FORMAT_B8G8R8A8_SRGB;
-    if (staging.size != VkDeviceSize(cw) * VkDeviceSize(ch) * 4) {
-      vkDeviceWaitIdle(pc->device());
-      IRA_TRY(createHostBuffer(*pc, VkDeviceSize(cw) * VkDeviceSize(ch) * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, staging));
+    const bool bgra = window->bgra();
+    if (staging.size() != VkDeviceSize(cw) * VkDeviceSize(ch) * 4) {
+      vkDeviceWaitIdle(pc.device());
+      IRA_TRY_ASSIGN(staging, HostBuffer::create(pc, VkDeviceSize(cw) * VkDeviceSize(ch) * 4,
+                                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT));
       canvasDirty = true;
     }
 
@@ -392,9 +248,7 @@ Status runCorrespondApp(CorrespondTool& tool, const CorrespondAppOptions& option
     panes[3].fit(int(kPreview3d), int(kPreview3d));
     const float toScan = float(tool.width()) / float(std::max(1, sourcePic.width));  // scan px per picture px
 
-    ImGui_ImplVulkan_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
+    window->beginImGui();
     const ImGuiIO& io = ImGui::GetIO();
     CorrespondSettings& settings = tool.session().settings;
 
@@ -526,110 +380,39 @@ Status runCorrespondApp(CorrespondTool& tool, const CorrespondAppOptions& option
       blitPicture(canvas, cw, ch, bgra, panes[1], targetPic);
       blitPicture(canvas, cw, ch, bgra, panes[2], resultPic);
       blitPicture(canvas, cw, ch, bgra, panes[3], preview3dPic);
-      std::memcpy(staging.mapped, canvas.data(), canvas.size());
+      std::memcpy(staging.mapped(), canvas.data(), canvas.size());
       canvasDirty = false;
     }
 
-    std::uint32_t imageIndex = 0;
-    const VkResult acquire = vkAcquireNextImageKHR(pc->device(), pc->swapchain(), UINT64_MAX, acquired, VK_NULL_HANDLE,
-                                                   &imageIndex);
-    if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
-      IRA_TRY(pc->recreateSwapchain());
-      continue;
-    }
-    if (acquire != VK_SUBOPTIMAL_KHR) IRA_CORR_VK(acquire);
     const bool capture = options.screenshot && frame >= options.frames;
-    if (capture) IRA_TRY(createHostBuffer(*pc, VkDeviceSize(cw) * VkDeviceSize(ch) * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, screenshot));
-    while (renderedPerImage.size() <= imageIndex) {
-      VkSemaphore s = VK_NULL_HANDLE;
-      IRA_CORR_VK(vkCreateSemaphore(pc->device(), &semInfo, nullptr, &s));
-      renderedPerImage.push_back(s);
-    }
-    VkImage target = pc->image(imageIndex);
-    IRA_CORR_VK(vkResetCommandBuffer(cmd, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    IRA_CORR_VK(vkBeginCommandBuffer(cmd, &begin));
-    barrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-    VkBufferImageCopy copy{};
-    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    copy.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyBufferToImage(cmd, staging.buffer, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-    barrier(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    rp.renderPass = pc->renderPass();
-    rp.framebuffer = pc->framebuffer(imageIndex);
-    rp.renderArea.extent = extent;
-    vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
-    ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
-    vkCmdEndRenderPass(cmd);
-    if (capture) {
-      barrier(cmd, target, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-      vkCmdCopyImageToBuffer(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, screenshot.buffer, 1, &copy);
-      barrier(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
-    }
-    IRA_CORR_VK(vkEndCommandBuffer(cmd));
-    VkSemaphore rendered = renderedPerImage[imageIndex];
-    const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.waitSemaphoreCount = 1;
-    submit.pWaitSemaphores = &acquired;
-    submit.pWaitDstStageMask = &waitStage;
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd;
-    submit.signalSemaphoreCount = 1;
-    submit.pSignalSemaphores = &rendered;
-    IRA_CORR_VK(vkQueueSubmit(pc->queue(), 1, &submit, fence));
-    VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
-    present.waitSemaphoreCount = 1;
-    present.pWaitSemaphores = &rendered;
-    present.swapchainCount = 1;
-    VkSwapchainKHR swapchain = pc->swapchain();
-    present.pSwapchains = &swapchain;
-    present.pImageIndices = &imageIndex;
-    const VkResult presented = vkQueuePresentKHR(pc->queue(), &present);
-    IRA_CORR_VK(vkWaitForFences(pc->device(), 1, &fence, VK_TRUE, UINT64_MAX));
-    IRA_CORR_VK(vkResetFences(pc->device(), 1, &fence));
-    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) {
-      IRA_TRY(pc->recreateSwapchain());
-    } else if (presented != VK_SUCCESS) {
-      IRA_CORR_VK(presented);
-    }
-    if (capture) {
-      const auto* bytes = static_cast<const std::uint8_t*>(screenshot.mapped);
-      image::Image out(cw, ch, 3);
-      for (std::size_t i = 0; i < std::size_t(cw) * std::size_t(ch); ++i) {
-        out.data()[i * 3 + 0] = float(bgra ? bytes[i * 4 + 2] : bytes[i * 4 + 0]) / 255.0f;
-        out.data()[i * 3 + 1] = float(bytes[i * 4 + 1]) / 255.0f;
-        out.data()[i * 3 + 2] = float(bgra ? bytes[i * 4 + 0] : bytes[i * 4 + 2]) / 255.0f;
-      }
-      image::SaveOptions save;
-      save.colorSpace = image::ColorSpace::kLinear;  // display-encoded bytes, written unchanged
-      result = image::saveImage(*options.screenshot, out, save);
-      if (result.ok()) std::cout << "wrote " << options.screenshot->string() << " (" << cw << "x" << ch << ")\n";
+    IRA_TRY_ASSIGN(const ImGuiWindow::Shown shown,
+                   window->present(
+                       [&](VkCommandBuffer cmd, VkImage target, VkExtent2D size) {
+                         imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+                         VkBufferImageCopy copy{};
+                         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                         copy.imageExtent = {size.width, size.height, 1};
+                         vkCmdCopyBufferToImage(cmd, staging.buffer(), target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                                1, &copy);
+                       },
+                       capture ? options.screenshot : std::nullopt));
+    if (shown.recreated) canvasDirty = true;
+    if (shown.captured) {
+      std::cout << "wrote " << options.screenshot->string() << " (" << cw << "x" << ch << ")\n";
       break;
     }
   }
 
-  vkDeviceWaitIdle(pc->device());
+  vkDeviceWaitIdle(pc.device());
   ctx->waitIdle();
-  if (result.ok() && options.saveOnExit) {
+  Status result;
+  if (options.saveOnExit) {
     result = saveCorrespondSession(options.sessionPath, tool.session(), tool.width(), tool.height());
   }
   if (options.validation) {
     std::cout << "validation: " << ctx->warningCount() + ctx->errorCount() << " renderer messages, "
-              << pc->messageCount() << " viewer messages\n";
+              << window->validationMessages() << " viewer messages\n";
   }
-  ImGui_ImplVulkan_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  vkDestroySemaphore(pc->device(), acquired, nullptr);
-  for (VkSemaphore s : renderedPerImage) vkDestroySemaphore(pc->device(), s, nullptr);
-  vkDestroyFence(pc->device(), fence, nullptr);
-  vkFreeCommandBuffers(pc->device(), pc->commandPool(), 1, &cmd);
-  vkDestroyDescriptorPool(pc->device(), imguiPool, nullptr);
-  staging.destroy();
-  screenshot.destroy();
   preview.release();
   return result;
 }

@@ -231,10 +231,18 @@ Status CorrespondTool::update() {
     for (std::size_t k = 0; k < mesh_.cornerPosition.size(); ++k) {
       const std::uint32_t uv = mesh_.cornerUv[k];
       if (uv == mesh::kNoIndex) continue;
+      // Every texel of the bilinear footprint the lookup reads must be valid in both scans: a
+      // footprint that straddles a mask border mixes in positions of no surface.
       const Vec2f t = mesh_.uvs[uv];
-      const int x = std::clamp(int(t.x() * float(size)), 0, size - 1);
-      const int y = std::clamp(int((1.0f - t.y()) * float(size)), 0, size - 1);
-      const bool ok = (mask.empty() || mask.at(x, y) >= 0.5f) && result_.warped.mask.at(x, y) >= 0.5f;
+      const int x0 = int(std::floor(t.x() * float(size) - 0.5f));
+      const int y0 = int(std::floor((1.0f - t.y()) * float(size) - 0.5f));
+      bool ok = true;
+      for (int dy = 0; dy < 2 && ok; ++dy) {
+        for (int dx = 0; dx < 2 && ok; ++dx) {
+          const int x = std::clamp(x0 + dx, 0, size - 1), y = std::clamp(y0 + dy, 0, size - 1);
+          ok = (mask.empty() || mask.at(x, y) >= 0.5f) && result_.warped.mask.at(x, y) >= 0.5f;
+        }
+      }
       if (!ok) valid[mesh_.cornerPosition[k]] = 0;
     }
     std::fill(offsets_.begin(), offsets_.end(), Vec3f::Zero());

@@ -7,12 +7,9 @@
 
 namespace ira::test {
 
-CommandResult runIra(const std::string& arguments, const std::string& workingDir) {
-  std::string command;
-  if (!workingDir.empty()) command += "cd '" + workingDir + "' && ";
-  command += "'" IRA_EXECUTABLE "' " + arguments + " 2>&1 </dev/null";
+CommandResult runShell(const std::string& command) {
   CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
+  FILE* pipe = ::popen((command + " 2>&1 </dev/null").c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
@@ -20,6 +17,12 @@ CommandResult runIra(const std::string& arguments, const std::string& workingDir
   const int status = ::pclose(pipe);
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+CommandResult runIra(const std::string& arguments, const std::string& workingDir) {
+  std::string command;
+  if (!workingDir.empty()) command += "cd '" + workingDir + "' && ";
+  return runShell(command + "'" IRA_EXECUTABLE "' " + arguments);
 }
 
 }  // namespace ira::test

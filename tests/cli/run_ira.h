@@ -10,6 +10,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
+// Runs a shell command line (stdin from /dev/null, stderr into the output).
+CommandResult runShell(const std::string& command);
+
 // Runs `ira <arguments>` (arguments as typed in a shell) in `workingDir` (default: current).
 CommandResult runIra(const std::string& arguments, const std::string& workingDir = "");
 

@@ -4,8 +4,6 @@
 // settings). Skips when xvfb-run or the ira-view binary (built beside `ira`) is missing.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +18,7 @@
 #include "ira/image/image_io.h"
 #include "ira/mesh/mesh.h"
 #include "ira/mesh/obj_io.h"
+#include "run_ira.h"
 #include "test_data.h"
 
 namespace ira::test {
@@ -30,24 +29,7 @@ namespace fs = std::filesystem;
 // The window: the panel is an overlay at x 8..438; columns >= kViewportX are pure viewport.
 constexpr int kWidth = 800, kHeight = 400, kViewportX = 450;
 
-struct ShellRun {
-  int exitCode = -1;
-  std::string output;
-};
-
-ShellRun runShell(const std::string& command) {
-  ShellRun result;
-  FILE* pipe = ::popen((command + " 2>&1 </dev/null").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-    result.output.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using ShellRun = CommandResult;
 
 fs::path viewerPath() { return fs::path(IRA_EXECUTABLE).parent_path() / "ira-view"; }
 
