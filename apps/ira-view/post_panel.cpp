@@ -30,7 +30,14 @@ void drawPostPanel(render::Renderer& renderer) {
   ImGui::SliderFloat("edge threshold", &s.threshold, 0.02f, 0.3f, "%.3f");
   ImGui::SliderFloat("local contrast factor", &s.localContrast, 1.0f, 4.0f, "%.2f");
   ImGui::SliderFloat("depth edge threshold", &s.depthThreshold, 0.01f, 0.5f, "%.3f");
+  ImGui::Checkbox("predicated thresholding", &s.predication);
+  ImGui::SliderFloat("predication depth threshold", &s.predicationThreshold, 0.001f, 0.2f, "%.3f");
+  ImGui::SliderFloat("predication scale", &s.predicationScale, 1.0f, 4.0f, "%.2f");
+  ImGui::SliderFloat("predication strength", &s.predicationStrength, 0.0f, 1.0f, "%.2f");
   ImGui::SliderInt("search steps", &s.searchSteps, 2, 32);
+  ImGui::Checkbox("diagonal patterns", &s.diagonalDetection);
+  ImGui::SliderInt("diagonal search steps", &s.diagonalSteps, 1, 14);
+  ImGui::SliderInt("diagonal min length", &s.diagonalMinLength, 2, 8);
   ImGui::Checkbox("corner detection", &s.cornerDetection);
   ImGui::SliderFloat("corner rounding", &s.cornerRounding, 0.0f, 1.0f, "%.2f");
   ImGui::Checkbox("antialias depth / velocity too", &s.antialiasData);
@@ -104,6 +111,10 @@ Status applyPostSetting(render::Renderer& renderer, std::string_view key, std::s
     else return bad("luma, color or depth");
   } else if (key == "post.corner_detection") {
     IRA_TRY_ASSIGN(s.cornerDetection, parseBoolSetting(key, value));
+  } else if (key == "post.predication") {
+    IRA_TRY_ASSIGN(s.predication, parseBoolSetting(key, value));
+  } else if (key == "post.diagonals") {
+    IRA_TRY_ASSIGN(s.diagonalDetection, parseBoolSetting(key, value));
   } else if (key == "post.search_texture") {
     IRA_TRY_ASSIGN(s.searchTexture, parseBoolSetting(key, value));
   } else if (key == "post.slow_pixel_weighting") {

@@ -56,6 +56,8 @@ struct GraphOptions {
   int maxViews = 0;
   float hatSlope = 0.04f;
   float stopFraction = 0.2f;
+  std::string voteFloor = "median";
+  float confidencePower = 1.0f;
 };
 
 Expected<std::pair<int, int>> parsePair(const std::string& text, char separator, const char* field) {
@@ -161,6 +163,10 @@ Status runGraph(const GraphOptions& o) {
   params.flow.backend.method = *method;
   params.voting.hatSlope = o.hatSlope;
   params.voting.stopFraction = o.stopFraction;
+  if (!capture::parseVoteFloor(o.voteFloor, params.voting.floor)) {
+    return Error::invalidInput("expected 'median' or 'none', got '" + o.voteFloor + "'").atField("--vote-floor");
+  }
+  params.confidencePower = o.confidencePower;
   params.cacheDir = o.out / "flows";
   std::unique_ptr<Progress> progress;
   params.onFlow = [&](std::size_t, std::size_t total) {
@@ -195,7 +201,9 @@ Status runGraph(const GraphOptions& o) {
   std::vector<capture::PoseEdgeScore> scores;
   if (truth) scores = capture::scoreGraphEdges(graph, cap, *truth);
   std::printf("%-18s %6s %6s", "static pose", "edges", "key");
-  if (truth) std::printf(" %9s %7s %9s %7s %7s", "precision", "recall", "recallAny", "chance", "events");
+  if (truth) {
+    std::printf(" %6s %6s %6s %6s %6s %6s %6s %6s", "prec", "rec", "recCh", "precA", "precCh", "recA", "recACh", "events");
+  }
   std::printf("\n");
   for (std::size_t s = 0; s < cap.statics.size(); ++s) {
     int edges = 0, key = 0;
@@ -203,8 +211,9 @@ Status runGraph(const GraphOptions& o) {
     if (truth) key = scores[s].keyEdges;
     std::printf("%-18s %6d %6d", cap.statics[s].name.c_str(), edges, key);
     if (truth) {
-      std::printf(" %9.2f %7.2f %9.2f %7.2f %7d", scores[s].precision(), scores[s].recall(), scores[s].recallAny(),
-                  scores[s].chance, scores[s].events);
+      const auto& c = scores[s];
+      std::printf(" %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6d", c.precision(), c.recall(), c.recallChance,
+                  c.precisionAny(), c.precisionChance, c.recallAny(), c.chance, c.events);
     }
     std::printf("\n");
   }
@@ -276,6 +285,12 @@ void addCaptureCommand(CLI::App& app) {
   graph->add_option("--method", g.method, "Construction flow: " + flow::flowMethodNames())->capture_default_str();
   graph->add_option("--hat-slope", g.hatSlope, "Confidence lost per temporal flow")->capture_default_str();
   graph->add_option("--stop-fraction", g.stopFraction, "Stop below this fraction of the initial maximum")->capture_default_str();
+  graph->add_option("--vote-floor", g.voteFloor,
+                    "median: vote on the confidence above the median over the static poses; none: on the confidence")
+      ->capture_default_str();
+  graph->add_option("--confidence-power", g.confidencePower, "Region curves from NCC^p (1 = the paper's NCC)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   graph->add_flag("--full", g.full, "Also compute full-resolution flows of every retained edge in every view");
   graph->add_option("--full-method", g.fullMethod, "Flow method of the full-resolution flows")->capture_default_str();
   graph->add_option("--max-views", g.maxViews, "Full-resolution flows only for the first N views (0 = all)")->capture_default_str();

@@ -41,6 +41,7 @@ struct SolveOptions {
   bool noGltf = false;
   std::optional<fs::path> data, ict;
   double graphSeconds = -1, flowSeconds = -1;
+  std::string method = "gn";  // --method gn|trws (issue 12, Lazy DDMS-TRWS)
 };
 
 nlohmann::json errorJson(const capture::TrackingError& e, double fps) {
@@ -85,10 +86,16 @@ Status runSolve(const SolveOptions& o) {
               input.graph.frameCount, input.capture.statics.size(), input.statics.size(), input.cameras.size(),
               input.mesh.size(), loadSeconds);
 
+  // --- method switch (issue 12, Lazy DDMS-TRWS) ---
+  const auto method = capture::parseSolveMethod(o.method);
+  if (!method) return Error::invalidInput("expected gn or trws, got '" + o.method + "'").atField("--method");
+  std::printf("minimiser: %s\n", capture::solveMethodName(*method));
+  // --- end method switch ---
   capture::TrackingParams tp;
   tp.solve.lambda = o.noShape ? 0.0 : 1.0;
   tp.solve.zeta = o.noWrap ? 0.0 : 1.0;
   tp.solve.outerIterations = o.outer;
+  tp.solve.method = *method;
   tp.tweenOuterIterations = o.tweenOuter;
   tp.keyframes = !o.noKeyframes;
   tp.stateDir = o.out / "state";
@@ -190,7 +197,7 @@ Status runSolve(const SolveOptions& o) {
 
   nlohmann::json report;
   report["graph"] = fs::absolute(o.graph).string();
-  report["method"] = "gauss-newton-pcg";
+  report["method"] = capture::solveMethodName(*method);  // "gauss-newton" (PCG) or "trws" (Lazy DDMS-TRWS)
   report["views"] = input.viewIndices;
   report["frames"] = input.graph.frameCount;
   report["vertices"] = input.mesh.size();
@@ -205,6 +212,7 @@ Status runSolve(const SolveOptions& o) {
   for (const auto& it : result.keyStats.iterations) {
     its.push_back({{"energy", it.energy.total()}, {"corr", it.energy.corr}, {"shape", it.energy.shape},
                    {"wrap", it.energy.wrap}, {"ground", it.energy.ground}, {"cg_iterations", it.cgIterations},
+                   {"inner_iterations", it.cgIterations},  // CG iterations (gauss-newton) or TRW-S sweeps (trws)
                    {"seconds", it.seconds}});
   }
   report["key_iterations"] = its;
@@ -212,7 +220,8 @@ Status runSolve(const SolveOptions& o) {
   std::ostringstream md;
   md << "# Performance solve\n\n`" << o.graph.string() << "`: " << input.graph.frameCount << " frames, "
      << input.cameras.size() << " views, " << input.mesh.size() << " vertices, " << result.keyframes.size()
-     << " keyframes, " << input.statics.size() << " static-dynamic edges.\n\n"
+     << " keyframes, " << input.statics.size() << " static-dynamic edges; minimiser: "
+     << (*method == capture::SolveMethod::kTrws ? "Lazy DDMS-TRWS (trws)" : "Gauss-Newton + PCG (gauss-newton)") << ".\n\n"
      << "| Sequence | Frames | Graph* | Flow* | Key | Tween* |\n|---|---:|---:|---:|---:|---:|\n"
      << "| " << o.graph.filename().string() << " | " << input.graph.frameCount << " | " << hours(o.graphSeconds) << " | "
      << hours(o.flowSeconds) << " | " << hours(result.keySeconds) << " | " << hours(result.tweenSeconds) << " |\n\n"
@@ -281,6 +290,7 @@ void addCaptureSolveCommand(CLI::App& capture) {
   cmd->add_option("--ict", s.ict, "The ict-facekit folder");
   cmd->add_option("--graph-seconds", s.graphSeconds, "Graph stage time for the report (from ira capture graph)");
   cmd->add_option("--flow-seconds", s.flowSeconds, "Full-resolution flow time for the report");
+  cmd->add_option("--method", s.method, "Minimiser: gn (Gauss-Newton + PCG) or trws (Lazy DDMS-TRWS)")->capture_default_str();
   cmd->callback([] {
     Status st = runSolve(s);
     exitCode() = st ? 0 : reportError("capture solve", st.error());

@@ -67,6 +67,7 @@ Status applyScenePost(render::PassGraph& graph, const render::Scene& scene,
     const bool t2x = post.aa == render::PostAa::kT2x || (post.aa == render::PostAa::kAuto && frameCount > 1);
     smaa->params().mode = t2x ? render::SmaaMode::kT2x : render::SmaaMode::k1x;
     smaa->params().edges = render::SmaaEdgeMode(int(post.edges));
+    smaa->params().diagonalDetection = post.smaaDiagonals;  // [POST] diagonals
   }
   if (auto* bloom = dynamic_cast<render::BloomPass*>(graph.find("bloom"))) {
     bloom->params() = {post.bloomThreshold, post.bloomSigmaPx, post.bloomIntensity};

@@ -45,6 +45,7 @@ void applySceneStress(const render::SceneMaterial& scene, const SceneStressMaps&
   material.stress.enabled = scene.stressBlend;
   material.stress.parallax = scene.stressParallaxScale > 0.0f;
   material.stress.parallaxScale = scene.stressParallaxScale;
+  material.stress.deadZone = scene.stressDeadZone;
 }
 
 }  // namespace ira::cli

@@ -136,6 +136,9 @@ int main(int argc, char** argv) {
     capture::GraphBuildStats stats;
     auto graph = capture::buildFlowGraph(made->capture, g, &stats);
     if (!graph) return fail(graph.error());
+    capture::VotingParams literalVote = g.voting;
+    literalVote.floor = capture::VoteFloor::kNone;
+    const std::size_t literalEdges = capture::voteStaticEdges(graph->curves, literalVote).edges.size();
     nlohmann::json stage = {{"performance", "speech_8s.csv"},
                             {"frames", made->capture.frameCount},
                             {"views", views},
@@ -144,9 +147,13 @@ int main(int argc, char** argv) {
                             {"graph_flows", stats.flowsComputed},
                             {"graph_s", stats.seconds},
                             {"static_edges", graph->staticEdges.size()},
+                            {"vote_floor", capture::voteFloorName(graph->voting.floor)},
+                            {"static_edges_literal_vote", literalEdges},
                             {"temporal_edges", graph->temporalEdgeCount()}};
-    std::printf("speech_8s: %d views %dx%d, render %.1f s; graph: %zu quarter flows in %.1f s -> %zu static edges\n",
-                views, width, height, renderSeconds, stats.flowsComputed, stats.seconds, graph->staticEdges.size());
+    std::printf("speech_8s: %d views %dx%d, render %.1f s; graph: %zu quarter flows in %.1f s -> %zu static edges "
+                "(%s floor; the literal vote on the same curves: %zu)\n",
+                views, width, height, renderSeconds, stats.flowsComputed, stats.seconds, graph->staticEdges.size(),
+                capture::voteFloorName(graph->voting.floor), literalEdges);
     if (full) {
       capture::EdgeFlowParams e;
       e.maxViews = fullViews;

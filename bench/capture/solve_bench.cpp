@@ -8,7 +8,9 @@
 // Per run: mean / p95 vertex error (mm) on the face region, per-frame error curve and slope, static
 // pose errors, energy (1) after the key solve, stage times (key, tween) and per 1,000 vertex-frames.
 // Options: --graph DIR (required), --ict DIR (default <data>/ict-facekit), --runs a,b,c,
-// --out FILE.json, --threads N (worker limit, default all).
+// --out FILE.json, --threads N (worker limit, default all), --plot FILE.png (per-frame error of
+// views6 blue, chain red, rest pose grey), --texture-size N (UV size of the temporal texture variance
+// of views6, chain and the truth, texture_variance.h; 0 = off, default 256).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,10 +20,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ira/capture/capture_frames.h"
 #include "ira/capture/part_mesh.h"
 #include "ira/capture/solve_evaluation.h"
 #include "ira/capture/surface_raster.h"
 #include "ira/capture/solve_tracking.h"
+#include "ira/capture/texture_variance.h"
+#include "ira/image/image_io.h"
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
 #include "ira/face/ict_facekit.h"
@@ -68,6 +73,73 @@ Status useTrueFlows(SolveInput& input, const face::FaceModel& model, const Groun
   return {};
 }
 
+// The temporal texture variance (texture_variance.h, Fig. 15) of a tracked sequence: the primary
+// camera's frames projected onto the face's UV layout (size x size), contrast-normalised, variance
+// over the frames; texels seen in every frame count.
+Expected<TextureVarianceResult> textureVariance(const SolveInput& input, const std::vector<std::vector<Vec3f>>& frames, int size) {
+  const int primary = input.capture.primaryCamera;
+  std::size_t k = 0;
+  while (k < input.viewIndices.size() && input.viewIndices[k] != primary) ++k;
+  if (k == input.viewIndices.size()) k = 0;
+  IRA_TRY_ASSIGN(CaptureFrames video, CaptureFrames::open(input.capture, input.viewIndices[k]));
+  TemporalTextureVariance acc(size, size);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    IRA_TRY_ASSIGN(const image::Image frame, video.frame(int(f)));
+    const UvProjection uv = projectFrameToUv(input.mesh.topology, frames[f], input.cameras[k], frame, size);
+    acc.add(uv.texture, uv.mask);
+  }
+  return acc.result();
+}
+
+std::vector<std::vector<Vec3f>> worldFrames(const std::vector<PoseState>& states) {
+  std::vector<std::vector<Vec3f>> out;
+  for (const PoseState& s : states) {
+    std::vector<Vec3f> w(s.x.size());
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = s.world(i).cast<float>();
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+void drawLine(image::Image& img, double x0, double y0, double x1, double y1, const Vec3f& colour, int radius) {
+  const int steps = int(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
+  for (int s = 0; s <= steps; ++s) {
+    const double t = double(s) / double(steps);
+    const int cx = int(std::lround(x0 + t * (x1 - x0))), cy = int(std::lround(y0 + t * (y1 - y0)));
+    for (int dy = -radius; dy <= radius; ++dy) {
+      for (int dx = -radius; dx <= radius; ++dx) {
+        const int x = cx + dx, y = cy + dy;
+        if (x < 0 || y < 0 || x >= img.width() || y >= img.height()) continue;
+        for (int c = 0; c < 3; ++c) img.at(x, y, c) = colour[c];
+      }
+    }
+  }
+}
+
+// Per-frame error curves (mm) over the frame index: a white plot, grid every 1 mm and every 10
+// frames, one curve per entry in its colour.
+image::Image plotCurves(const std::vector<std::pair<std::vector<double>, Vec3f>>& curves) {
+  const int w = 720, h = 360, left = 40, right = 10, top = 10, bottom = 30;
+  image::Image img(w, h, 3, 1.0f);
+  std::size_t n = 2;
+  double ymax = 1.0;
+  for (const auto& [c, colour] : curves) {
+    n = std::max(n, c.size());
+    for (double v : c) ymax = std::max(ymax, v);
+  }
+  ymax = std::ceil(ymax);
+  auto X = [&](double f) { return left + f / double(n - 1) * (w - left - right); };
+  auto Y = [&](double v) { return h - bottom - v / ymax * (h - top - bottom); };
+  const Vec3f grid(0.85f, 0.85f, 0.85f), axis(0.0f, 0.0f, 0.0f);
+  for (int mm = 0; mm <= int(ymax); ++mm) drawLine(img, X(0), Y(mm), X(double(n - 1)), Y(mm), mm == 0 ? axis : grid, 0);
+  for (std::size_t f = 0; f < n; f += 10) drawLine(img, X(double(f)), Y(0), X(double(f)), Y(ymax), grid, 0);
+  drawLine(img, X(0), Y(0), X(0), Y(ymax), axis, 0);
+  for (const auto& [c, colour] : curves) {
+    for (std::size_t f = 1; f < c.size(); ++f) drawLine(img, X(double(f - 1)), Y(c[f - 1]), X(double(f)), Y(c[f]), colour, 1);
+  }
+  return img;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +147,9 @@ int main(int argc, char** argv) {
   fs::path graphDir, ict, out = "capture_solve_bench.json";
   std::string runs = "views6,views2,views1,chain,noshape,nowrap,neutral";
   int threads = 0;
+  fs::path stateDir;     // --state DIR: per-pose results of views6 (resumable, solve_tracking.h)
+  fs::path plot;         // --plot FILE.png: drift curves of views6 / chain / rest
+  int textureSize = 256; // --texture-size N (0 = no texture variance)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -83,6 +158,9 @@ int main(int argc, char** argv) {
     else if (a == "--runs") runs = next();
     else if (a == "--out") out = next();
     else if (a == "--threads") threads = std::atoi(next().c_str());
+    else if (a == "--plot") plot = next();
+    else if (a == "--state") stateDir = next();
+    else if (a == "--texture-size") textureSize = std::atoi(next().c_str());
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -111,6 +189,8 @@ int main(int argc, char** argv) {
     for (std::string r; std::getline(ss, r, ',');) list.push_back(r);
   }
   std::vector<PoseState> solvedFrames;  // views6 result (chain starts from its frame 0)
+  std::vector<double> solvedCurve, chainCurve, restCurve;
+  std::vector<std::pair<std::string, TextureVarianceResult>> variances;  // views6, truth, chain
   for (const std::string& run : list) {
     SolveLoadOptions lo;
     TrackingParams tp;
@@ -126,6 +206,7 @@ int main(int argc, char** argv) {
     if (run == "noshape") tp.solve.lambda = 0.0;
     if (run == "nowrap") tp.solve.zeta = 0.0;
     if (run == "allframes") tp.keyframes = false;
+    if (!stateDir.empty() && run == "views6") tp.stateDir = stateDir / run;
     const Timer loadTimer;
     auto input = loadSolveInput(graphDir, *model, lo);
     if (!input) return fail(input.error());
@@ -154,8 +235,16 @@ int main(int argc, char** argv) {
       auto e = frameErrors(*input, *truth, chained);
       if (!e) return fail(e.error());
       j["error"] = errorJson(*e, fps);
+      chainCurve = e->perFrameMm;
       std::printf("%-10s mean %.3f mm  p95 %.3f mm  slope %+.4f mm/s  (%.1f s)\n", run.c_str(), e->meanMm, e->p95Mm,
                   e->slopeMmPerSecond(fps), t.seconds());
+      if (textureSize > 0) {
+        auto tv = textureVariance(*input, worldFrames(chained), textureSize);
+        if (!tv) return fail(tv.error());
+        j["texture_variance"] = {{"mean", tv->meanVariance}, {"texels", tv->texels}};
+        std::printf("%-10s texture variance %.4f (%zu texels)\n", run.c_str(), tv->meanVariance, tv->texels);
+        variances.push_back({run, std::move(*tv)});
+      }
     } else {
       auto result = trackPerformance(*input, tp);
       if (!result) return fail(result.error());
@@ -194,11 +283,75 @@ int main(int argc, char** argv) {
         if (!er) return fail(er.error());
         report["rest_pose_error"] = errorJson(*er, fps);
         std::printf("%-10s mean %.3f mm  p95 %.3f mm\n", "rest", er->meanMm, er->p95Mm);
+        solvedCurve = e->perFrameMm;
+        restCurve = er->perFrameMm;
+        if (textureSize > 0) {
+          auto tv = textureVariance(*input, worldFrames(result->frames), textureSize);
+          if (!tv) return fail(tv.error());
+          j["texture_variance"] = {{"mean", tv->meanVariance}, {"texels", tv->texels}};
+          std::printf("%-10s texture variance %.4f (%zu texels)\n", run.c_str(), tv->meanVariance, tv->texels);
+          variances.push_back({run, std::move(*tv)});
+          // The floor: the true geometry (what noise and resampling leave).
+          std::vector<std::vector<Vec3f>> truthFrames;
+          for (int f = 0; f < input->graph.frameCount; ++f) {
+            auto all = readTruthPositions(*truth, f);
+            if (!all) return fail(all.error());
+            std::vector<Vec3f> local(input->mesh.size());
+            for (std::size_t i = 0; i < local.size(); ++i) local[i] = (*all)[input->mesh.modelVertex[i]];
+            truthFrames.push_back(std::move(local));
+          }
+          auto tt = textureVariance(*input, truthFrames, textureSize);
+          if (!tt) return fail(tt.error());
+          report["truth_texture_variance"] = {{"mean", tt->meanVariance}, {"texels", tt->texels}};
+          std::printf("%-10s texture variance %.4f (%zu texels)\n", "truth", tt->meanVariance, tt->texels);
+          variances.push_back({"truth", std::move(*tt)});
+        }
       }
     }
     std::fflush(stdout);
     report["runs"][run] = j;
     std::ofstream(out) << report.dump(1) << "\n";
+  }
+  if (variances.size() > 1) {
+    // The same texels for every method: those counted by all of them.
+    const image::Image& first = variances.front().second.counted;
+    for (const auto& [name, v] : variances) {
+      double sum = 0;
+      std::size_t n = 0;
+      for (int y = 0; y < first.height(); ++y) {
+        for (int x = 0; x < first.width(); ++x) {
+          bool all = true;
+          for (const auto& other : variances) all = all && other.second.counted.at(x, y) > 0.5f;
+          if (!all) continue;
+          sum += v.variance.at(x, y);
+          ++n;
+        }
+      }
+      const double mean = n > 0 ? sum / double(n) : 0.0;
+      report["texture_variance_common"][name] = {{"mean", mean}, {"texels", n}};
+      std::printf("%-10s texture variance on the common texels %.5f (%zu texels)\n", name.c_str(), mean, n);
+      if (!plot.empty()) {
+        image::Image grey(first.width(), first.height(), 3, 0.0f);
+        for (int y = 0; y < first.height(); ++y) {
+          for (int x = 0; x < first.width(); ++x) {
+            const float g = v.counted.at(x, y) > 0.5f ? std::min(1.0f, v.variance.at(x, y) / 0.1f) : 0.0f;
+            for (int c = 0; c < 3; ++c) grey.at(x, y, c) = g;
+          }
+        }
+        fs::path file = plot;
+        file.replace_filename(plot.stem().string() + "_texvar_" + name + ".png");
+        if (Status st = image::saveImage(file, grey); !st) return fail(st.error());
+      }
+    }
+  }
+  if (!plot.empty() && !solvedCurve.empty()) {
+    // Blue: the coupled solve (views6); red: the chained temporal flows; grey: the rest pose.
+    std::vector<std::pair<std::vector<double>, Vec3f>> curves;
+    if (!restCurve.empty()) curves.push_back({restCurve, Vec3f(0.6f, 0.6f, 0.6f)});
+    if (!chainCurve.empty()) curves.push_back({chainCurve, Vec3f(0.85f, 0.1f, 0.1f)});
+    curves.push_back({solvedCurve, Vec3f(0.1f, 0.25f, 0.9f)});
+    if (Status st = image::saveImage(plot, plotCurves(curves)); !st) return fail(st.error());
+    std::printf("wrote %s\n", plot.string().c_str());
   }
   std::printf("wrote %s\n", out.string().c_str());
   return 0;

@@ -5,6 +5,8 @@
 //   ira_bench_correspond SOURCE_SCAN TARGET_SCAN [--mode full|preview|both] [--size N]
 //                        [--runs R] [--json FILE] [--flow-max-size 2048]
 // --size N resizes both scans (and landmarks) to N x N first (not timed: the tool keeps them).
+// Diagnostics: --error-map E.exr (per-texel warp error), --vertex-csv V.csv (per-vertex error
+// with --vertex-error), --pin ID... (pin landmarks), --set key=value (one CorrespondParams field).
 // Scans: `ira synth scans --size 4096 --expressions neutral jawOpen --out S`.
 #include <algorithm>
 #include <cstdio>
@@ -24,6 +26,8 @@
 #include "ira/correspond/correspond_scans.h"
 #include "ira/correspond/landmarks.h"
 #include "ira/correspond/scan_io.h"
+#include "ira/flow/noise_estimate.h"
+#include "ira/image/image_io.h"
 #include "ira/image/resize.h"
 #include "ira/mesh/obj_io.h"
 #include "scan_truth.h"
@@ -44,7 +48,7 @@ struct Row {
 // The blendshape of the corresponded position map on the target's artist mesh against the true
 // expression mesh (as `ira correspond export --truth`): mean, p99 and max vertex error in mm.
 void vertexError(const correspond::ScanMaps& target, const correspond::CorrespondResult& result, const mesh::Mesh& artist,
-                 const mesh::Mesh& truth, std::size_t faceEnd, Row& row) {
+                 const mesh::Mesh& truth, std::size_t faceEnd, Row& row, const std::optional<fs::path>& dump) {
   correspond::ExportParams params;
   params.faceEnd = faceEnd;
   auto shape = correspond::exportBlendshape(artist, target.position, result.warped.position, "shape", params);
@@ -55,9 +59,13 @@ void vertexError(const correspond::ScanMaps& target, const correspond::Correspon
   std::vector<Vec3f> p = artist.positions;
   for (std::size_t i = 0; i < shape->delta.vertices.size(); ++i) p[shape->delta.vertices[i]] += shape->delta.offsets[i];
   std::vector<double> e;
+  std::string csv = "vertex,error_mm\n";
   for (std::size_t v = 0; v < p.size(); ++v) {
-    if (shape->lookedUp[v]) e.push_back(10.0 * double((p[v] - truth.positions[v]).norm()));
+    if (!shape->lookedUp[v]) continue;
+    e.push_back(10.0 * double((p[v] - truth.positions[v]).norm()));
+    csv += std::to_string(v) + "," + std::to_string(e.back()) + "\n";
   }
+  if (dump) (void)writeTextAtomic(*dump, csv);
   if (e.empty()) return;
   std::sort(e.begin(), e.end());
   double sum = 0;
@@ -96,6 +104,8 @@ void applyVariant(const std::string& v, correspond::CorrespondParams& p) {
     p.sharpenAmount = 0.0f;
     p.localNormalizeSigma = 0.0f;
     p.flowPasses = 1;
+    p.textureFill = 0.0f;  // none of Ira's fills either
+    p.consistencyFill = false;
   } else if (v == "deepflow-alone") {
     applyVariant("opencv-alone", p);
     p.flow.backend.method = flow::FlowMethod::kDeepFlow;
@@ -111,10 +121,46 @@ void applyVariant(const std::string& v, correspond::CorrespondParams& p) {
     applyVariant("mild-sharpen", p);
     p.flow.backend.method = flow::FlowMethod::kDeepFlow;
     p.flowPasses = 1;
+  } else if (v == "prewarp-only") {
+    p.useFlow = false;
   } else if (v == "one-pass") {
     p.flowPasses = 1;
   } else {
     std::cerr << "unknown --variant " << v << "\n";
+    std::exit(2);
+  }
+}
+
+// --set key=value (after --variant): one CorrespondParams field.
+void applySetting(const std::string& kv, correspond::CorrespondParams& p) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos) {
+    std::cerr << "--set needs key=value: " << kv << "\n";
+    std::exit(2);
+  }
+  const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+  const float f = std::strtof(v.c_str(), nullptr);
+  if (k == "sharpenAmount") p.sharpenAmount = f;
+  else if (k == "sharpenSigma") p.sharpenSigma = f;
+  else if (k == "localNormalizeSigma") p.localNormalizeSigma = f;
+  else if (k == "noiseCoring") p.noiseCoring = f;
+  else if (k == "noiseFloor") p.noiseFloor = f;
+  else if (k == "flowPasses") p.flowPasses = int(f);
+  else if (k == "alpha") p.flow.backend.disVariationalAlpha = f;
+  else if (k == "iterations") p.flow.backend.disVariationalIterations = int(f);
+  else if (k == "usePrewarp") p.usePrewarp = f != 0.0f;
+  else if (k == "textureFill") p.textureFill = f;
+  else if (k == "consistencyFill") p.consistencyFill = f != 0.0f;
+  else if (k == "borderPoints") p.prewarp.borderPointsPerEdge = int(f);
+  else if (k == "method") {
+    const auto m = flow::parseFlowMethod(v);
+    if (!m) {
+      std::cerr << "--set method: unknown " << v << "\n";
+      std::exit(2);
+    }
+    p.flow.backend.method = *m;
+  } else {
+    std::cerr << "unknown --set key " << k << "\n";
     std::exit(2);
   }
 }
@@ -132,6 +178,9 @@ int main(int argc, char** argv) {
   std::size_t faceEnd = 9230;  // ICT "Face" faces [0, 9230)
   std::string variant;
   int gridLandmarks = 0;
+  std::optional<fs::path> errorMapPath, vertexCsvPath;
+  std::vector<std::string> settings;
+  std::vector<int> pinIds;
   app.add_option("source", sourceDir, "Source scan folder")->required()->check(CLI::ExistingDirectory);
   app.add_option("target", targetDir, "Target scan folder")->required()->check(CLI::ExistingDirectory);
   app.add_option("--mode", mode, "full, preview or both")->check(CLI::IsMember({"full", "preview", "both"}));
@@ -145,6 +194,10 @@ int main(int argc, char** argv) {
   app.add_option("--grid-landmarks", gridLandmarks,
                  "Synthetic scans without landmarks (Lee Perry-Smith): N x N user-like points from the ground "
                  "truth (canonical UV grid over [0.2, 0.8]^2 through each scan's distortion, 1 px noise)");
+  app.add_option("--pin", pinIds, "Landmark ids to pin (black dots in both flow inputs, as an artist marks them)");
+  app.add_option("--set", settings, "key=value of CorrespondParams (both modes; after --variant in full mode; see applySetting)");
+  app.add_option("--error-map", errorMapPath, "Full mode, synthetic scans: write the per-texel warp error (texels) as EXR");
+  app.add_option("--vertex-csv", vertexCsvPath, "--vertex-error: write the per-vertex error (mm) as CSV");
   app.add_option("--flow-max-size", flowMaxSize, "Full mode: CorrespondParams::flowMaxSize (0 = flows at full size; default: the params default, 2048)");
   CLI11_PARSE(app, argc, argv);
 
@@ -179,6 +232,9 @@ int main(int argc, char** argv) {
     tm = orDie(correspond::readLandmarksJson(targetDir / "landmarks.json"), "landmarks");
   }
   correspond::LandmarkPairs pairs = orDie(correspond::pairLandmarks(sm, tm), "pairs");
+  for (std::size_t i = 0; i < pairs.ids.size(); ++i) {
+    if (std::find(pinIds.begin(), pinIds.end(), pairs.ids[i]) != pinIds.end()) pairs.pinned[i] = true;
+  }
   const int stored = target.albedo.width();
   if (size > 0 && size != stored) {
     source = correspond::resizeScan(source, size);
@@ -186,7 +242,9 @@ int main(int argc, char** argv) {
     pairs = correspond::scaleLandmarkPairs(pairs, stored, size);
     if (targetTruth) targetTruth->canonicalUv = image::resize(targetTruth->canonicalUv, size, size, image::Interpolation::kBilinear);
   }
-  std::printf("loaded %d^2 scans in %.1f s (not timed below)\n", target.albedo.width(), load.seconds());
+  std::printf("loaded %d^2 scans in %.1f s (not timed below); albedo noise sigma (Immerkaer MAD) source %.5f target %.5f\n",
+              target.albedo.width(), load.seconds(), flow::estimateNoiseSigma(source.albedo, source.mask),
+              flow::estimateNoiseSigma(target.albedo, target.mask));
 
   mesh::Mesh artist, truthMesh;
   if (vertexErrors) {
@@ -201,6 +259,7 @@ int main(int argc, char** argv) {
     correspond::CorrespondParams params = m == "full" ? correspond::CorrespondParams{} : correspond::previewCorrespondParams();
     if (m == "full" && flowMaxSize >= 0) params.flowMaxSize = flowMaxSize;
     if (m == "full") applyVariant(variant, params);
+    for (const std::string& kv : settings) applySetting(kv, params);
     Row row;
     row.mode = m;
     row.size = target.albedo.width();
@@ -211,12 +270,27 @@ int main(int argc, char** argv) {
         row.seconds = result.seconds;
         row.timings = result.timings;
       }
-      if (r == 0 && vertexErrors && m == "full") vertexError(target, result, artist, truthMesh, faceEnd, row);
+      if (r == 0 && vertexErrors && m == "full") vertexError(target, result, artist, truthMesh, faceEnd, row, vertexCsvPath);
       if (r == 0 && sourceTruth && targetTruth) {
         const correspond::WarpError e = correspond::warpErrorAgainstTruth(result.displacement, targetTruth->canonicalUv,
                                                                           sourceTruth->distortion, target.mask);
         row.meanTexels = e.mean;
         row.p99Texels = e.p99;
+        if (errorMapPath && m == "full") {
+          const image::Image& d = result.displacement;
+          image::Image err(d.width(), d.height(), 1);
+          for (int y = 0; y < d.height(); ++y) {
+            for (int x = 0; x < d.width(); ++x) {
+              if (!target.mask.empty() && target.mask.at(x, y) < 0.5f) continue;
+              const Vec2f c(targetTruth->canonicalUv.at(x, y, 0), targetTruth->canonicalUv.at(x, y, 1));
+              const Vec2f s = sourceTruth->distortion.apply(c);
+              const float tx = s.x() * float(d.width()), ty = (1.0f - s.y()) * float(d.height());
+              err.at(x, y) = std::hypot(float(x) + 0.5f + d.at(x, y, 0) - tx, float(y) + 0.5f + d.at(x, y, 1) - ty);
+            }
+          }
+          const Status st = image::saveImage(*errorMapPath, err);
+          if (!st.ok()) std::cerr << "error map: " << st.error().message() << "\n";
+        }
       }
     }
     const auto& t = row.timings;

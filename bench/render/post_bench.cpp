@@ -1,5 +1,6 @@
 // ira_bench_post: GPU cost of each post pass (smaa, dof, bloom, grain; issue 7) on the
-// ICT-FaceKit head at 1280x720, and the post chain's share of the frame, for SMAA 1x and T2x.
+// ICT-FaceKit head at 1280x720, and the post chain's share of the frame, for SMAA 1x and T2x;
+// and SMAA 1x alone with its diagonal patterns on and off.
 // Prints JSON and writes it to the optional file argument. Timestamps per pass (GpuTimer).
 #include <algorithm>
 #include <cstdlib>
@@ -72,11 +73,17 @@ int main(int argc, char** argv) {
   auto& graph = (*renderer)->passes();
   auto* smaa = dynamic_cast<render::SmaaPass*>(graph.find("smaa"));
   const char* post[] = {"smaa", "dof", "bloom", "grain"};
-  for (const char* config : {"post_off", "smaa1x_dof_bloom_grain", "t2x_dof_bloom_grain"}) {
-    const bool on = std::string(config) != "post_off";
-    for (const char* name : post) graph.setEnabled(name, on);
-    smaa->params().mode = std::string(config).starts_with("t2x") ? render::SmaaMode::kT2x
-                                                                   : render::SmaaMode::k1x;
+  // The last two: SMAA 1x alone with its diagonal patterns on / off (the edges and blending
+  // sub-passes are the same, so the difference is the weights pass's diagonal search).
+  for (const char* config : {"post_off", "smaa1x_dof_bloom_grain", "t2x_dof_bloom_grain",
+                             "smaa1x_only_diagonals_on", "smaa1x_only_diagonals_off"}) {
+    const std::string c(config);
+    const bool on = c != "post_off";
+    const bool smaaOnly = c.starts_with("smaa1x_only");
+    for (const char* name : post) graph.setEnabled(name, on && !smaaOnly);
+    if (smaaOnly) graph.setEnabled("smaa", true);
+    smaa->params().mode = c.starts_with("t2x") ? render::SmaaMode::kT2x : render::SmaaMode::k1x;
+    smaa->params().diagonalDetection = c != "smaa1x_only_diagonals_off";
     std::vector<std::pair<std::string, std::vector<double>>> gpu;
     std::vector<double> total, postTotal;
     for (int f = 0; f < kWarmup + kFrames; ++f) {

@@ -1,7 +1,9 @@
 // The performance flow graph on a synthetic capture of speech_8s.csv (ICT-FaceKit, 6 views,
 // 320 x 180, 240 frames, CPU renderer): edges from the eyes-closed scan at the true blinks and
-// from the jaw-open scan where jawOpen peaks (precision/recall table with the chance level of each
-// measure, graph_evaluation.h), and whether the poses' curves carry the true activation; NCC
+// from the jaw-open scan where jawOpen peaks (precision/recall tables with the chance level of each
+// measure, graph_evaluation.h, for the default vote on the confidence above the median over the
+// poses and for the notes' literal vote on the same curves), and whether the poses' curves carry
+// the true activation; NCC
 // confidence against the true endpoint error (Spearman) on Middlebury and on synthetic
 // static-dynamic pairs.
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 
 #include "../face/ict_kit.h"
 #include "ira/capture/capture_frames.h"
+#include "ira/capture/edge_voting.h"
 #include "ira/capture/flow_graph.h"
 #include "ira/capture/graph_evaluation.h"
 #include "ira/capture/graph_plot.h"
@@ -111,23 +114,55 @@ TEST(FlowGraphSpeech, SavesAPictureOfTheCapture) {
   EXPECT_GT(diff / h, 1e-3);
 }
 
+void printScores(const char* title, const std::vector<PoseEdgeScore>& scores) {
+  std::printf("%s\n%-18s %5s %4s %6s %6s %6s %6s %6s %6s %6s %6s %6s\n", title, "static pose", "edges", "key", "prec",
+              "rec", "recCh", "precA", "precCh", "recA", "recACh", "events", "peak a");
+  for (const PoseEdgeScore& s : scores) {
+    std::printf("%-18s %5d %4d %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6d %6.2f\n", s.pose.c_str(), s.edges, s.keyEdges,
+                s.precision(), s.recall(), s.recallChance, s.precisionAny(), s.precisionChance, s.recallAny(), s.chance,
+                s.events, s.peakActivation);
+  }
+}
+
+// The same graph with the edges the notes' literal vote (VoteFloor::kNone) selects on the same curves.
+FlowGraph literalVote(const FlowGraph& graph) {
+  FlowGraph literal = graph;
+  literal.voting.floor = VoteFloor::kNone;
+  const VotingResult vote = voteStaticEdges(graph.curves, literal.voting);
+  literal.initialMaximum = vote.initialMaximum;
+  literal.threshold = vote.threshold;
+  literal.staticEdges.clear();
+  for (const VotedEdge& e : vote.edges) {
+    StaticEdge edge{e.pose, e.frame, e.region, e.score, e.iteration, {}};
+    for (int r = 0; r < face::kFaceRegionCount; ++r) edge.confidence.push_back(graph.curves.at(e.pose, r, e.frame));
+    literal.staticEdges.push_back(std::move(edge));
+  }
+  return literal;
+}
+
 TEST(FlowGraphSpeech, EdgesAtTheTrueBlinksAndJawOpenings) {
   const SpeechCapture& d = speech();
+  ASSERT_EQ(d.graph.voting.floor, VoteFloor::kMedian);  // the default
   ASSERT_TRUE(saveFlowGraph(ira::test::outputDir("capture") / "speech_graph.json", d.graph));
   std::vector<std::vector<float>> activation;
   for (const StaticPose& pose : d.capture.statics) activation.push_back(poseActivation(pose, d.truth));
   ASSERT_TRUE(image::saveImage(ira::test::outputDir("capture") / "speech_graph.png", plotFlowGraph(d.graph, activation)));
+  const FlowGraph literal = literalVote(d.graph);
+  ASSERT_TRUE(image::saveImage(ira::test::outputDir("capture") / "speech_graph_literal.png", plotFlowGraph(literal, activation)));
+  std::printf("speech_8s.csv (240 frames, 6 views 320x180, graph view %d at %dx%d, NCC^%g): %d temporal edges; "
+              "static-dynamic edges: %zu (median floor), %zu (literal vote)\n",
+              d.graph.graphView, d.graph.graphWidth, d.graph.graphHeight, double(GraphBuildParams{}.confidencePower),
+              d.graph.temporalEdgeCount(), d.graph.staticEdges.size(), literal.staticEdges.size());
+  EdgeScoreParams peaks;  // only the frames near each pose's peaks
+  peaks.highFraction = 0.75f;
   const auto scores = scoreGraphEdges(d.graph, d.capture, d.truth);
-  std::printf("speech_8s.csv (240 frames, 6 views 320x180, graph view %d at %dx%d): %zu static-dynamic edges, %d temporal\n",
-              d.graph.graphView, d.graph.graphWidth, d.graph.graphHeight, d.graph.staticEdges.size(),
-              d.graph.temporalEdgeCount());
-  std::printf("%-18s %5s %4s %6s %6s %6s %6s %6s %6s %6s %6s %6s\n", "static pose", "edges", "key", "prec",
-              "rec", "recCh", "precA", "precCh", "recA", "recACh", "events", "peak a");
-  for (const PoseEdgeScore& s : scores) {
-    std::printf("%-18s %5d %4d %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6d %6.2f\n", s.pose.c_str(), s.edges,
-                s.keyEdges, s.precision(), s.recall(), s.recallChance, s.precisionAny(), s.precisionChance, s.recallAny(),
-                s.chance, s.events, s.peakActivation);
-  }
+  const auto scoresPeaks = scoreGraphEdges(d.graph, d.capture, d.truth, peaks);
+  const auto before = scoreGraphEdges(literal, d.capture, d.truth);
+  const auto beforePeaks = scoreGraphEdges(literal, d.capture, d.truth, peaks);
+  printScores("literal vote (VoteFloor::kNone), high = activation >= 0.5 peak:", before);
+  printScores("literal vote, high = activation >= 0.75 peak:", beforePeaks);
+  printScores("median floor (default), high = activation >= 0.5 peak:", scores);
+  printScores("median floor, high = activation >= 0.75 peak:", scoresPeaks);
   // Do the curves carry the pose? Pearson correlation, over the frames with a flow, between the
   // true activation and (best key-region value - best other-region value) of the pose's curves.
   auto keySignal = [&](const char* name) {
@@ -154,45 +189,73 @@ TEST(FlowGraphSpeech, EdgesAtTheTrueBlinksAndJawOpenings) {
   const double jawSignal = keySignal("jaw_open"), closedSignal = keySignal("eyes_closed");
   std::printf("corr(true activation, key-region - other-region confidence): jaw_open %.2f, eyes_closed %.2f\n", jawSignal,
               closedSignal);
-  for (const char* name : {"eyes_closed", "jaw_open"}) {
-    const int s = d.capture.staticIndex(name);
-    for (int r : {face::kRegionEyeL, face::kRegionMouth, face::kRegionForehead}) {
-      std::printf("%s %s:", name, face::faceRegionNames()[std::size_t(r)]);
-      for (int f = 0; f < d.graph.frameCount; f += 3) {
-        const float c = d.graph.curves.at(s, r, f);
-        if (!std::isnan(c)) std::printf(" %d:%.2f", f, c);
-      }
-      std::printf("\n");
+  // How flat the regions the performance hardly moves are: over the frames flowed for every
+  // pose, the range (min..max over frames) of the median over poses, and the largest spread
+  // over poses (max - min), of each region.
+  for (int r = 0; r < face::kFaceRegionCount; ++r) {
+    float lo = 1, hi = 0, spread = 0;
+    for (int f = 0; f < d.graph.frameCount; f += 5) {
+      std::vector<float> v;
+      for (int s = 0; s < d.graph.curves.poses; ++s) v.push_back(d.graph.curves.at(s, r, f));
+      std::sort(v.begin(), v.end());
+      lo = std::min(lo, v[v.size() / 2]);
+      hi = std::max(hi, v[v.size() / 2]);
+      spread = std::max(spread, v.back() - v.front());
     }
+    std::printf("region %-8s median over poses %.2f-%.2f, largest spread over poses %.2f\n",
+                face::faceRegionNames()[std::size_t(r)], lo, hi, spread);
   }
-  std::printf("edge frames:");
-  for (const StaticEdge& e : d.graph.staticEdges) {
-    std::printf(" %s@%d(%s)", d.graph.poseNames[std::size_t(e.pose)].c_str(), e.frame,
-                face::faceRegionNames()[std::size_t(e.region)]);
+  for (const FlowGraph* g : {&literal, &d.graph}) {
+    std::printf("%s edge frames:", g == &literal ? "literal" : "median floor");
+    for (const StaticEdge& e : g->staticEdges) {
+      std::printf(" %s@%d(%s)", g->poseNames[std::size_t(e.pose)].c_str(), e.frame,
+                  face::faceRegionNames()[std::size_t(e.region)]);
+    }
+    std::printf("\n");
   }
-  std::printf("\n");
-  const PoseEdgeScore& closed = scores[std::size_t(d.capture.staticIndex("eyes_closed"))];
-  const PoseEdgeScore& jaw = scores[std::size_t(d.capture.staticIndex("jaw_open"))];
+  std::vector<int> edgeFrames;
+  for (const StaticEdge& e : d.graph.staticEdges) edgeFrames.push_back(e.frame);
+  std::sort(edgeFrames.begin(), edgeFrames.end());
+  int gap = edgeFrames.empty() ? d.graph.frameCount : std::max(edgeFrames.front(), d.graph.frameCount - 1 - edgeFrames.back());
+  for (std::size_t i = 1; i < edgeFrames.size(); ++i) gap = std::max(gap, edgeFrames[i] - edgeFrames[i - 1]);
+  std::printf("largest run of frames without a static edge: %d\n", gap);
+
+  const auto idx = [&](const char* name) { return std::size_t(d.capture.staticIndex(name)); };
+  const PoseEdgeScore& closed = scores[idx("eyes_closed")];
+  const PoseEdgeScore& jaw = scores[idx("jaw_open")];
+  const PoseEdgeScore& jawPeaks = scoresPeaks[idx("jaw_open")];
+  // Eyes closed: every blink found by an eye-region edge, and the scan's edges mostly at blinks.
   ASSERT_GE(closed.events, 3);  // speech_8s blinks three times
-  EXPECT_GE(closed.recallAny(), 0.66);
-  EXPECT_GT(closed.recallAny(), closed.chance);
-  EXPECT_GT(closed.precisionAny(), closed.precisionChance);
-  EXPECT_GE(closed.recall(), 0.33);      // at least one blink is found by the eye regions
-  EXPECT_GT(closed.recall(), closed.recallChance);
-  EXPECT_GE(closed.precision(), 0.5);
-  EXPECT_GT(closed.precision(), closed.precisionChance);
-  ASSERT_GE(jaw.events, 1);
-  EXPECT_GE(jaw.recallAny(), 0.5);
-  EXPECT_GE(jaw.keyEdges, 1);
-  EXPECT_GT(jaw.precision(), jaw.precisionChance);
+  EXPECT_GE(closed.recall(), 0.99);
+  EXPECT_GE(closed.precision(), 0.99);
+  EXPECT_GT(closed.precisionAny(), 4 * closed.precisionChance);
+  EXPECT_GE(closed.recall(), before[idx("eyes_closed")].recall() + 0.5);
+  // Jaw open: its edges are at the jaw openings (key regions, and any region), at every one of the
+  // largest openings, and more precisely than the literal vote places them.
+  ASSERT_GE(jaw.events, 3);
+  ASSERT_GE(jawPeaks.events, 2);
+  EXPECT_GE(jaw.keyEdges, 2);
+  EXPECT_GE(jaw.precision(), 0.99);
+  EXPECT_GE(jaw.precisionAny(), 0.8);
+  EXPECT_GT(jaw.precisionAny(), jaw.precisionChance + 0.3);
   EXPECT_GT(jaw.recall(), jaw.recallChance);
-  // The key regions' confidence follows the true weights (the voting still picks mostly by the
-  // regions every scan matches; docs/capture.md "Why jaw-open edges are rare").
+  EXPECT_GE(jawPeaks.recall(), 0.99);
+  EXPECT_GT(jaw.precisionAny(), before[idx("jaw_open")].precisionAny() + 0.3);
+  EXPECT_GT(jaw.keyEdges, before[idx("jaw_open")].keyEdges);
+  // The other expression scans: their edges are where their pose is (any region), above chance.
+  for (const char* name : {"smile", "pucker_brow_down"}) {
+    const PoseEdgeScore& s = scores[idx(name)];
+    if (s.events == 0 || s.edges == 0) continue;
+    EXPECT_GT(s.precisionAny(), s.precisionChance + 0.2) << name;
+  }
+  // The key regions' confidence follows the true weights.
   EXPECT_GT(jawSignal, 0.5);
   EXPECT_GT(closedSignal, 0.2);
-  // A sparse graph: far fewer static edges than candidate flows, more than one per pose.
+  // A sparse graph: far fewer static edges than candidate flows, more than one per pose; and
+  // fewer than the literal vote, which gives every scan edges all over the performance.
   EXPECT_LT(d.graph.staticEdges.size(), std::size_t(240));
   EXPECT_GT(d.graph.staticEdges.size(), d.capture.statics.size());
+  EXPECT_LT(d.graph.staticEdges.size(), literal.staticEdges.size());
 }
 
 std::vector<double> pooledSpearmanInput(const image::Image& confidence, const image::Image& flow, const image::Image& truth,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "ira/capture/solve_evaluation.h"
@@ -232,6 +233,81 @@ TEST(SolveMinimize, RigidUpdateTakesTheHeadMotion) {
   EXPECT_LT((states[1].t - move).norm(), 0.02);
   EXPECT_LT((states[1].R - Mat3d::Identity()).norm(), 0.02);
   EXPECT_EQ(states[0].R, Mat3d::Identity());  // the neutral's transform is not updated
+}
+
+// Relit, posed statics (section 6): the source images of the edge show pose 0 moved by h, so the
+// flow is that of a motion move - h; with the edge's posedSource = h the solve still recovers move.
+TEST(SolveEnergy, PosedSourceEdgesUseTheTransformTheSourceWasDrawnWith) {
+  const Vec3d move(0.3, -0.2, 0.4), h(0.5, 0.3, 0.0);  // h in the plane: the source stays z = 0
+  SolveInput in = planeInput({-30.0, 0.0, 30.0}, move - h);
+  std::vector<Vec3d> truth;
+  for (const Vec3d& p : in.mesh.artist) truth.push_back(p + move);
+  auto solve = [&](bool posed) {
+    SolveGraph g = twoPoseGraph(in);
+    g.edges[0].posedSource = posed;
+    g.edges[0].sourceT = h;
+    std::vector<PoseState> states(2, artistPose(in));
+    SolveParams params;
+    params.updateRigid = false;
+    minimizeEnergy(in, g, states, params, false);
+    return meanDistance(states[1], truth);
+  };
+  EXPECT_LT(solve(true), 0.06 * move.norm());
+  EXPECT_GT(solve(false), 0.5 * h.norm());
+}
+
+// Section 6 (notes 690-697): the current estimate of pose 0 is 15 % larger than the patch the
+// camera sees, so its rim projects onto the background, whose flow is zero while the patch moves.
+// Without the background segmentation the rim "sticks" to the background; with it (Background::kOn,
+// and kAuto on an uncontrolled input) the rim's correspondences lose their weight and the shape
+// term carries it along with the patch.
+TEST(SolveEnergy, BackgroundSegmentationKeepsTheRimFromStickingToTheBackground) {
+  const Vec3d move(0.25, 0.15, 0.0);
+  SolveInput in = planeInput({0.0}, move);
+  const int size = in.cameras[0].width;
+  image::Image& flow = in.temporal[0].views[0].flow;
+  const double half = 0.25 * 11 / 2;  // the patch's half extent (cm)
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const CaptureCamera& c = in.cameras[0];
+      const Vec3d d = c.R.transpose() * Vec3d((x - c.cx) / c.fx, (y - c.cy) / c.fy, 1.0);
+      const Vec3d p = c.centre() + (-c.centre().z() / d.z()) * d;
+      if (std::abs(p.x()) > half || std::abs(p.y()) > half) flow.at(x, y, 0) = flow.at(x, y, 1) = 0.0f;  // background
+    }
+  }
+  SolveGraph g;
+  g.poses = {{false, 0}, {false, 1}};
+  g.fixed = {true, false};
+  g.edges.push_back({0, 1, std::shared_ptr<const std::vector<SolveEdgeView>>(&in.temporal[0].views,
+                                                                               [](const std::vector<SolveEdgeView>*) {})});
+  PoseState start = artistPose(in);
+  for (Vec3d& x : start.x) x *= 1.15;
+  std::vector<std::uint32_t> rim;
+  for (std::uint32_t i = 0; i < in.mesh.size(); ++i) {
+    if (std::abs(start.x[i].x()) > half + 0.05 || std::abs(start.x[i].y()) > half + 0.05) rim.push_back(i);
+  }
+  ASSERT_GT(rim.size(), 20u);
+  auto rimError = [&](SolveParams::Background mode, bool uncontrolled) {
+    in.uncontrolled = uncontrolled;
+    std::vector<PoseState> states = {start, start};
+    SolveParams params;
+    params.updateRigid = false;
+    params.background = mode;
+    minimizeEnergy(in, g, states, params, false);
+    double e = 0;
+    for (std::uint32_t i : rim) e += (states[1].world(i) - (start.x[i] + move)).norm();
+    return e / double(rim.size());
+  };
+  const double off = rimError(SolveParams::Background::kOff, true);
+  const double on = rimError(SolveParams::Background::kOn, false);
+  const double autoOn = rimError(SolveParams::Background::kAuto, true);
+  const double autoOff = rimError(SolveParams::Background::kAuto, false);
+  std::printf("rim error (cm), move %.3f: segmentation off %.4f, on %.4f\n", move.norm(), off, on);
+  EXPECT_GT(off, 0.4 * move.norm()) << "the rim should stick without the segmentation";
+  EXPECT_LT(on, 0.5 * off);
+  EXPECT_DOUBLE_EQ(autoOn, on);
+  EXPECT_DOUBLE_EQ(autoOff, off);
+  EXPECT_TRUE(segmentsBackground(in, SolveParams{}) == in.uncontrolled);
 }
 
 }  // namespace

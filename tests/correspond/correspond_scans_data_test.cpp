@@ -107,6 +107,8 @@ TEST(CorrespondScansData, FullMethodBeatsFlowAloneOnIctScans) {
   flowOnly.usePrewarp = false;
   flowOnly.paintMasks = false;
   flowOnly.rasterisePins = false;
+  flowOnly.textureFill = 0.0f;        // none of Ira's fills either
+  flowOnly.consistencyFill = false;
   auto a = correspondScans(src, tgt, *pairs, flowOnly);
   ASSERT_TRUE(a.ok()) << a.error().message();
   const WarpError ea = warpErrorAgainstTruth(a->displacement, target.canonicalUv, source.distortion, target.mask);
@@ -145,7 +147,8 @@ TEST(CorrespondScansData, FullMethodBeatsFlowAloneOnIctScans) {
   EXPECT_GT(ef.pixels, std::size_t(kSize) * kSize / 10);
   // Measured (1024^2, texels, mean / p99): DIS variational alone 1.44 / 23.8; the same tuned flow
   // (over-sharpening, local contrast normalisation, two passes) without pre-warp and masks
-  // 0.18 / 1.17; landmarks only 7.7 / 24; full 0.25 / 2.4. On these scans (no occlusion, layout
+  // 0.18 / 1.17; landmarks only 7.7 / 24; full 0.25 / 2.4 (0.19 / 1.46 with the border points,
+  // noise floor and fills of docs/correspondence.md). On these scans (no occlusion, layout
   // change <= 20 px) the noisy-landmark pre-warp does not help the tuned flow; the preprocessing
   // of the flow inputs does.
   EXPECT_LT(ef.mean, 0.5);

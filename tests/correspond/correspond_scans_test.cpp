@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -72,10 +73,10 @@ struct Fixture {
 
 // Two scans of one flat textured square, layouts distorted with different seeds; landmarks =
 // a k x k grid of mesh vertices, paired by index, at their exact (true) pixels.
-Fixture makeFixture(int size, int k) {
+Fixture makeFixture(int size, int k, const image::Image* canonicalAlbedo = nullptr) {
   const int n = 32;
   const mesh::Mesh m = flatGrid(n);
-  const image::Image albedo = proceduralAlbedo(size);
+  const image::Image albedo = canonicalAlbedo ? *canonicalAlbedo : proceduralAlbedo(size);
   std::vector<std::uint32_t> lm;
   for (int j = 0; j < k; ++j) {
     for (int i = 0; i < k; ++i) {
@@ -163,6 +164,45 @@ TEST(CorrespondScans, RecoversTheTrueWarpOfTwoSyntheticScansToHalfATexel) {
     }
   }
   EXPECT_LT(posErr / double(count), 0.5 * 10.0 / 256.0);  // < half a texel (cm)
+}
+
+// Texture only in the middle of the canonical square, flat colour elsewhere (a photographed
+// texture's background), and independent sensor noise in each scan: outside the middle the flow
+// can only follow the noise; the texture fill replaces it there by a smooth continuation of the
+// textured middle.
+TEST(CorrespondScans, TheTextureFillHelpsWhereTheAlbedoIsFlatAndNoisy) {
+  const int size = 192;
+  image::Image albedo = proceduralAlbedo(size);
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const float u = (x + 0.5f) / float(size), v = (y + 0.5f) / float(size);
+      if (u > 0.25f && u < 0.75f && v > 0.25f && v < 0.75f) continue;
+      for (int c = 0; c < 3; ++c) albedo.at(x, y, c) = 0.4f;
+    }
+  }
+  const Fixture f = makeFixture(size, 2, &albedo);
+  ScanMaps src = mapsOf(f.source), tgt = mapsOf(f.target);
+  const auto addNoise = [](image::Image& im, std::uint32_t seed) {
+    for (int y = 0; y < im.height(); ++y) {
+      for (int x = 0; x < im.width(); ++x) {
+        for (int c = 0; c < im.channels(); ++c) {
+          im.at(x, y, c) += 0.01f * (hash01(std::uint32_t(x), std::uint32_t(y), seed + std::uint32_t(c)) - 0.5f);
+        }
+      }
+    }
+  };
+  addNoise(src.albedo, 100);
+  addNoise(tgt.albedo, 200);
+  CorrespondParams with, without;
+  without.textureFill = 0.0f;
+  auto rw = correspondScans(src, tgt, f.pairs, with);
+  auto ro = correspondScans(src, tgt, f.pairs, without);
+  ASSERT_TRUE(rw.ok() && ro.ok());
+  const WarpError ew = warpErrorAgainstTruth(rw->displacement, f.target.canonicalUv, f.source.distortion, f.target.mask);
+  const WarpError eo = warpErrorAgainstTruth(ro->displacement, f.target.canonicalUv, f.source.distortion, f.target.mask);
+  std::printf("flat + noisy outside the middle (192^2): texture fill mean %.3f p99 %.3f | without mean %.3f p99 %.3f texels\n",
+              ew.mean, ew.p99, eo.mean, eo.p99);
+  EXPECT_LT(ew.mean, eo.mean);
 }
 
 TEST(CorrespondScans, PinnedDotsAndMasksKeepTheAnswer) {

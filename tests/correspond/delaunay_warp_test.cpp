@@ -116,3 +116,57 @@ TEST(PiecewiseAffineDisplacement, IsContinuousAndMatchesLandmarksExactly) {
 
 }  // namespace
 }  // namespace ira::correspond
+
+namespace ira::correspond {
+namespace {
+
+// Border points are mapped like the corners: with kAffineFit an affine landmark map stays exact
+// on the whole image; with kIdentity they hold the edges near zero displacement.
+TEST(PiecewiseAffineDisplacement, BorderPointsAreMappedLikeTheCorners) {
+  Eigen::Matrix2f a;
+  a << 1.02f, 0.05f, -0.04f, 0.98f;
+  const Vec2f t(2.5f, -1.5f);
+  LandmarkPairs pairs;
+  for (const Vec2f& p : scattered()) {
+    pairs.target.push_back(Vec2f(32.0f, 24.0f) + 0.5f * p);  // a hull well inside the image
+    pairs.source.push_back(a * pairs.target.back() + t);
+  }
+  pairs.pinned.assign(pairs.target.size(), false);
+  PiecewiseAffineParams params;
+  params.corners = CornerMode::kAffineFit;
+  params.borderPointsPerEdge = 3;
+  const image::Image exact = piecewiseAffineDisplacement(pairs, 128, 96, params);
+  float maxErr = 0.0f;
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      const Vec2f p(x + 0.5f, y + 0.5f);
+      maxErr = std::max(maxErr, (Vec2f(exact.at(x, y, 0), exact.at(x, y, 1)) - (a * p + t - p)).norm());
+    }
+  }
+  EXPECT_LT(maxErr, 2e-3f);
+
+  // kIdentity: no pixel centre lies on an edge, so compare the outermost pixels with and without
+  // the border points.
+  params.corners = CornerMode::kIdentity;
+  const image::Image with = piecewiseAffineDisplacement(pairs, 128, 96, params);
+  params.borderPointsPerEdge = 0;
+  const image::Image without = piecewiseAffineDisplacement(pairs, 128, 96, params);
+  const float bound = (a * Vec2f(128, 96) + t - Vec2f(128, 96)).norm() + 1.0f;
+  double edgeWith = 0.0, edgeWithout = 0.0;
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      const float m = Vec2f(with.at(x, y, 0), with.at(x, y, 1)).norm();
+      EXPECT_LE(m, bound);
+      if (x == 0 || y == 0 || x == 127 || y == 95) {
+        edgeWith += m;
+        edgeWithout += Vec2f(without.at(x, y, 0), without.at(x, y, 1)).norm();
+      }
+    }
+  }
+  // Pinned every 32 / 24 px along the edges, the outermost pixels move less than with the corners
+  // alone (which leave the edges between them to the landmark fan).
+  EXPECT_LT(edgeWith, edgeWithout);
+}
+
+}  // namespace
+}  // namespace ira::correspond

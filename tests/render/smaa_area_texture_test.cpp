@@ -79,7 +79,7 @@ TEST(SmaaAreaTexture, SampledEntriesMatchAnalyticCoverage) {
   const SmaaAreaTexture texture = makeSmaaAreaTexture(16);
   ASSERT_EQ(texture.size, 64);
   ASSERT_EQ(texture.layers, kSmaaSubsampleLayers);
-  ASSERT_EQ(texture.texels.size(), 64u * 64u * 3u);
+  ASSERT_EQ(texture.texels.size(), std::size_t(texture.width) * 64u * 3u);  // + diagonal half
   int checked = 0;
   for (int layer = 0; layer < texture.layers; ++layer)
   for (int e1 = 0; e1 < 4; ++e1) {

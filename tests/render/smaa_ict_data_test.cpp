@@ -72,6 +72,65 @@ TEST_F(SmaaIctTest, HeadSilhouettePsnrAndTemporalStability) {
               p1x - pNone, pT2x, pT2x - pNone);
   EXPECT_GE(p1x, pNone + 3.0);
   EXPECT_GT(pT2x, p1x);
+  // The same without SMAA's diagonal patterns.
+  smaa.params().diagonalDetection = false;
+  smaa.params().mode = SmaaMode::k1x;
+  ASSERT_TRUE((*renderer)->render(input));
+  auto smaa1xNoDiagonals = (*renderer)->readLdr();
+  smaa.params().mode = SmaaMode::kT2x;
+  smaa.resetHistory();
+  for (int f = 0; f < 4; ++f) ASSERT_TRUE((*renderer)->render(input));
+  auto t2xNoDiagonals = (*renderer)->readLdr();
+  smaa.params().diagonalDetection = true;
+  ASSERT_TRUE(smaa1xNoDiagonals && t2xNoDiagonals);
+  // Where the diagonal patterns act: the silhouette (pixels with background and head within
+  // 1 px in the reference) and the face's interior (luma edges of the shading).
+  auto regionPsnr = [&](const image::Image& a, bool silhouette) {
+    double sum = 0.0;
+    int n = 0;
+    for (int y = 1; y < int(kSize) - 1; ++y) {
+      for (int x = 1; x < int(kSize) - 1; ++x) {
+        bool background = false, head = false;
+        for (int j = -1; j <= 1; ++j) {
+          for (int i = -1; i <= 1; ++i) {
+            const float r = reference.at(x + i, y + j, 0) + reference.at(x + i, y + j, 1);
+            background = background || r < 0.02f;
+            head = head || r > 0.1f;
+          }
+        }
+        if ((background && head) != silhouette) continue;
+        for (int c = 0; c < 3; ++c) {
+          const double d = std::clamp(double(a.at(x, y, c)), 0.0, 1.0) -
+                           std::clamp(double(reference.at(x, y, c)), 0.0, 1.0);
+          sum += d * d;
+        }
+        ++n;
+      }
+    }
+    return 10.0 * std::log10(1.0 / std::max(sum / (3.0 * std::max(n, 1)), 1e-12));
+  };
+  // Predicated thresholding (off by default): the interior's shading edges need more contrast.
+  smaa.params().predication = true;
+  smaa.params().mode = SmaaMode::k1x;
+  ASSERT_TRUE((*renderer)->render(input));
+  auto smaa1xPredicated = (*renderer)->readLdr();
+  smaa.params().mode = SmaaMode::kT2x;
+  smaa.resetHistory();
+  for (int f = 0; f < 4; ++f) ASSERT_TRUE((*renderer)->render(input));
+  auto t2xPredicated = (*renderer)->readLdr();
+  smaa.params().predication = false;
+  ASSERT_TRUE(smaa1xPredicated && t2xPredicated);
+  std::printf("  predicated thresholding: SMAA 1x %.2f (interior %.2f) | T2x %.2f (interior %.2f)\n",
+              test::psnr(*smaa1xPredicated, reference), regionPsnr(*smaa1xPredicated, false),
+              test::psnr(*t2xPredicated, reference), regionPsnr(*t2xPredicated, false));
+  std::printf("  silhouette: 1x %.2f (no diagonals %.2f), T2x %.2f (%.2f); interior: 1x %.2f "
+              "(%.2f), T2x %.2f (%.2f)\n",
+              regionPsnr(*smaa1x, true), regionPsnr(*smaa1xNoDiagonals, true),
+              regionPsnr(*t2x, true), regionPsnr(*t2xNoDiagonals, true),
+              regionPsnr(*smaa1x, false), regionPsnr(*smaa1xNoDiagonals, false),
+              regionPsnr(*t2x, false), regionPsnr(*t2xNoDiagonals, false));
+  std::printf("  without diagonal patterns: SMAA 1x %.2f | SMAA T2x %.2f\n",
+              test::psnr(*smaa1xNoDiagonals, reference), test::psnr(*t2xNoDiagonals, reference));
   (void)image::saveImage(::ira::test::outputDir("post") / "post_aa_ict.png",
                          test::cropStrip({&*none, &*smaa1x, &*t2x, &reference}, 24, 24, 80, 80, 3));
 
@@ -147,6 +206,10 @@ TEST_F(SmaaIctTest, HeadSilhouettePsnrAndTemporalStability) {
   smaa.params().historyFilter = SmaaHistoryFilter::kBilinear;
   const Flicker flickerBilinear = flicker(SmaaMode::kT2x);
   smaa.params().historyFilter = SmaaHistoryFilter::kCatmullRom;
+  smaa.params().diagonalDetection = false;
+  const Flicker flicker1xNoDiagonals = flicker(SmaaMode::k1x);
+  const Flicker flickerT2xNoDiagonals = flicker(SmaaMode::kT2x);
+  smaa.params().diagonalDetection = true;
   smaa.params().enhancedReprojection = false;
   const Flicker flickerPlain = flicker(SmaaMode::kT2x);
   std::printf("  flicker, head turning 0.25 deg/frame (motion-compensated | second difference):\n");
@@ -158,6 +221,10 @@ TEST_F(SmaaIctTest, HeadSilhouettePsnrAndTemporalStability) {
               flickerBilinear.compensated, flickerBilinear.secondDifference);
   std::printf("    SMAA T2x, without the slow-pixel weighting %.6f | %.6f\n",
               flickerPlain.compensated, flickerPlain.secondDifference);
+  std::printf("    without diagonal patterns: SMAA 1x        %.6f | %.6f\n",
+              flicker1xNoDiagonals.compensated, flicker1xNoDiagonals.secondDifference);
+  std::printf("    without diagonal patterns: SMAA T2x       %.6f | %.6f\n",
+              flickerT2xNoDiagonals.compensated, flickerT2xNoDiagonals.secondDifference);
   // The brief's measure: T2x changes less from frame to frame than 1x once the motion is
   // compensated.
   EXPECT_LT(flickerT2x.compensated, flicker1x.compensated);

@@ -1,7 +1,8 @@
 // Antialiasing quality against a 16x16 supersampled reference (issue 7): PSNR of no AA,
 // SMAA 1x and SMAA T2x on a static converged view of thin lines, near-horizontal, diagonal and
-// near-vertical edges. Prints the table (also without corner detection); asserts SMAA 1x >= no
-// AA + 3 dB and T2x > 1x (same settings, and 1x's best).
+// near-vertical edges. Prints the table (also without corner detection and without diagonal
+// patterns); asserts SMAA 1x >= no AA + 3 dB, T2x > 1x (same settings, and 1x's best) and that
+// the diagonal patterns gain.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -66,6 +67,17 @@ TEST_F(SmaaQualityTest, SmaaBeatsNoAaAndT2xBeatsSmaa1x) {
   ASSERT_TRUE((*renderer)->render(input));
   auto smaa1xNoCorners = (*renderer)->readLdr();
   ASSERT_TRUE(t2xNoCorners && smaa1xNoCorners);
+  // The same without SMAA's diagonal patterns (SmaaParams::diagonalDetection = false).
+  smaa.params().cornerDetection = true;
+  smaa.params().diagonalDetection = false;
+  ASSERT_TRUE((*renderer)->render(input));
+  auto smaa1xNoDiagonals = (*renderer)->readLdr();
+  smaa.params().mode = SmaaMode::kT2x;
+  smaa.resetHistory();
+  for (int frame = 0; frame < 4; ++frame) ASSERT_TRUE((*renderer)->render(input));
+  auto t2xNoDiagonals = (*renderer)->readLdr();
+  ASSERT_TRUE(smaa1xNoDiagonals && t2xNoDiagonals);
+  smaa.params().diagonalDetection = true;
   // Thin lines (0.5-1 px bars, world x in [-8, 0], y in [-15, -4]): subpixel features that
   // morphological AA cannot rebuild and the second T2x sample resolves.
   auto crop = [](const image::Image& image) {
@@ -98,6 +110,34 @@ TEST_F(SmaaQualityTest, SmaaBeatsNoAaAndT2xBeatsSmaa1x) {
               l1xNc - lNone);
   std::printf("  SMAA T2x  %6.2f (%+.2f)    %6.2f (%+.2f)\n", pT2xNc, pT2xNc - pNone, lT2xNc,
               lT2xNc - lNone);
+  const double p1xNd = test::psnr(*smaa1xNoDiagonals, reference);
+  const double pT2xNd = test::psnr(*t2xNoDiagonals, reference);
+  // The 45 degree edge of the diagonal triangle (screen x + y = 185.3 from (69, 116) to
+  // (116, 69)): pixels within 2 px of it, 6 px from its ends.
+  auto diagonalBand = [](const image::Image& image) {
+    image::Image out(48 * 5, 1, image.channels());
+    int n = 0;
+    for (int x = 75; x < 111; ++x) {
+      for (int y = 183 - x; y <= 188 - x && n < out.width(); ++y, ++n) {
+        for (int c = 0; c < image.channels(); ++c) out.at(n, 0, c) = image.at(x, y, c);
+      }
+    }
+    return out;
+  };
+  const double dNone = test::psnr(diagonalBand(*none), diagonalBand(reference));
+  const double d1x = test::psnr(diagonalBand(*smaa1x), diagonalBand(reference));
+  const double dT2x = test::psnr(diagonalBand(*t2x), diagonalBand(reference));
+  const double d1xNd = test::psnr(diagonalBand(*smaa1xNoDiagonals), diagonalBand(reference));
+  const double dT2xNd = test::psnr(diagonalBand(*t2xNoDiagonals), diagonalBand(reference));
+  std::printf("  without diagonal patterns (corner detection on):\n");
+  std::printf("  SMAA 1x   %6.2f (%+.2f)    %6.2f (%+.2f)\n", p1xNd, p1xNd - pNone,
+              test::psnr(crop(*smaa1xNoDiagonals), crop(reference)),
+              test::psnr(crop(*smaa1xNoDiagonals), crop(reference)) - lNone);
+  std::printf("  SMAA T2x  %6.2f (%+.2f)    %6.2f (%+.2f)\n", pT2xNd, pT2xNd - pNone,
+              test::psnr(crop(*t2xNoDiagonals), crop(reference)),
+              test::psnr(crop(*t2xNoDiagonals), crop(reference)) - lNone);
+  std::printf("  45-degree edge band: none %.2f, 1x %.2f (no diagonals %.2f), T2x %.2f (no "
+              "diagonals %.2f)\n", dNone, d1x, d1xNd, dT2x, dT2xNd);
   int edgePixels = 0;
   for (int y = 0; y < edges->height(); ++y) {
     for (int x = 0; x < edges->width(); ++x) edgePixels += edges->at(x, y, 0) + edges->at(x, y, 1) > 0.0f;
@@ -110,6 +150,11 @@ TEST_F(SmaaQualityTest, SmaaBeatsNoAaAndT2xBeatsSmaa1x) {
   // detection, which rounds less of the L shapes' blending away at this scene's corners).
   EXPECT_GT(pT2x, p1x);
   EXPECT_GT(pT2x, p1xNc);
+  // SMAA's diagonal patterns (on by default) gain on this scene's sloped edges, 1x and T2x; the
+  // exact 45 degree edge is unchanged (docs/post.md).
+  EXPECT_GT(p1x, p1xNd);
+  EXPECT_GT(pT2x, pT2xNd);
+  EXPECT_NEAR(d1x, d1xNd, 0.05);
   // Docs image: none | SMAA 1x | SMAA T2x | 16x16 reference, thin lines and edges, 4x.
   (void)image::saveImage(::ira::test::outputDir("post") / "post_aa_crops.png",
                          test::cropStrip({&*none, &*smaa1x, &*t2x, &reference}, 40, 50, 48, 50, 4));

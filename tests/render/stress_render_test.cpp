@@ -204,6 +204,32 @@ TEST_F(StressRenderTest, BlendWeightsMatchTheCpuReference) {
   destroyScene(ctx(), s);
 }
 
+// The rest dead zone: the GPU shrinks the vertex stress by it and the gains become 1 / (range -
+// dead zone), as the CPU reference does; weights drop from ~0.53 / ~0.59 to ~0.37 / ~0.46.
+TEST_F(StressRenderTest, DeadZoneShrinksTheStressBeforeTheBlend) {
+  constexpr float kRange = 0.2f, kDeadZone = 0.05f;
+  StressScene s;
+  makeScene(ctx(), s, kRange, [](StressScene&, Material& m) { m.stress.deadZone = kDeadZone; });
+  ASSERT_TRUE(s.renderer->render(s.input));
+  auto albedo = readbackToImage(ctx(), s.renderer->targets().albedo);
+  ASSERT_TRUE(albedo);
+  const std::vector<float> stress = cpuStress(s.mesh, deformed(s.mesh));
+  const float gain = 1.0f / (kRange - kDeadZone);
+  for (const Probe& p : probes()) {
+    const Vec3f expected = shading::stressBlendWeights(stress[p.vertex], gain, gain, kDeadZone);
+    const Vec3f plain = shading::stressBlendWeights(stress[p.vertex], 1.0f / kRange, 1.0f / kRange);
+    const Vec3f got = albedoAt(s, *albedo, p.x, 0.0f);
+    std::printf("stress %+.4f  dead-zone weights (%.3f %.3f %.3f)  GPU (%.3f %.3f %.3f)  without (%.3f %.3f %.3f)\n",
+                stress[p.vertex], expected.x(), expected.y(), expected.z(), got.x(), got.y(), got.z(), plain.x(),
+                plain.y(), plain.z());
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 2.5f / 255.0f) << "channel " << c;
+    if (std::abs(stress[p.vertex]) > kDeadZone) {
+      EXPECT_GT((plain - expected).norm(), 0.1f);
+    }
+  }
+  destroyScene(ctx(), s);
+}
+
 TEST_F(StressRenderTest, CompressedShowsTheCompressionSetAndStretchedTheStretchSet) {
   StressScene s;
   makeScene(ctx(), s, 0.05f);  // saturated: |stress| > 0.1 everywhere off the rest third
@@ -317,6 +343,20 @@ TEST(StressBlend, WeightsSplitByTheSignOfTheStressAndSumToOne) {
   EXPECT_FLOAT_EQ(h.params.x, 0.0f);
   EXPECT_FLOAT_EQ(h.params.y, 0.0f);
   EXPECT_FLOAT_EQ(h.params.w, 1.0f);
+  m.deadZone = 0.05f;
+  m.enabled = true;
+  h = shading::stressHeader(m);
+  EXPECT_FLOAT_EQ(h.params.x, 20.0f);  // 1 / (0.1 - 0.05)
+  EXPECT_FLOAT_EQ(h.params.y, 5.0f);   // 1 / (0.25 - 0.05)
+  EXPECT_FLOAT_EQ(h.deadZone.x, 0.05f);
+  EXPECT_FLOAT_EQ(h.deadZone.y, 0.05f);
+  // Within the dead zone: rest; beyond it the weight rises from 0.
+  EXPECT_TRUE(shading::stressBlendWeights(-0.04f, 20.0f, 5.0f, 0.05f).isApprox(Vec3f(1, 0, 0)));
+  EXPECT_TRUE(shading::stressBlendWeights(-0.075f, 20.0f, 5.0f, 0.05f).isApprox(Vec3f(0.5f, 0.5f, 0)));
+  EXPECT_TRUE(shading::stressBlendWeights(0.15f, 20.0f, 5.0f, 0.05f).isApprox(Vec3f(0.5f, 0, 0.5f)));
+  m.deadZone = 0.1f;  // not below the compression range
+  EXPECT_THROW((void)shading::stressHeader(m), ContractViolation);
+  m.deadZone = 0.0f;
   m.stretchRange = 0.0f;
   EXPECT_THROW((void)shading::stressHeader(m), ContractViolation);
 }

@@ -1,6 +1,6 @@
 // Scene keys of the stress-driven detail (docs/scene-format.md, docs/stress.md): material
 // stress_maps / stress_compression_range / stress_stretch_range / stress_blend /
-// stress_parallax_scale; parse, defaults, errors and the save -> load round trip.
+// stress_parallax_scale / stress_dead_zone; parse, defaults, errors and the save -> load round trip.
 #include <gtest/gtest.h>
 
 #include "ira/render/scene.h"
@@ -14,7 +14,8 @@ TEST(StressScene, DefaultsValuesAndRoundTrip) {
   noFiles.checkFiles = false;
   auto scene = parseScene(R"({"version": 1,
     "materials": [{"name": "face", "type": "skin", "stress_maps": "stress", "stress_compression_range": 0.1,
-                   "stress_blend": false, "stress_parallax_scale": 0},
+                   "stress_blend": false, "stress_parallax_scale": 0,
+                   "stress_dead_zone": 0.0137},
                   {"name": "plain"}]})",
                           "/tmp/stress.json", noFiles);
   ASSERT_TRUE(scene.ok()) << scene.error().message();
@@ -24,6 +25,8 @@ TEST(StressScene, DefaultsValuesAndRoundTrip) {
   EXPECT_FLOAT_EQ(face.stressStretchRange, 0.15f);  // default
   EXPECT_FALSE(face.stressBlend);
   EXPECT_FLOAT_EQ(face.stressParallaxScale, 0.0f);
+  EXPECT_FLOAT_EQ(face.stressDeadZone, 0.0137f);
+  EXPECT_FLOAT_EQ(scene->materials[1].stressDeadZone, 0.0f);  // default
   EXPECT_TRUE(scene->materials[1].stressMaps.empty());
   EXPECT_TRUE(scene->materials[1].stressBlend);
 
@@ -48,6 +51,10 @@ TEST(StressScene, BadValuesNameTheKey) {
       {R"({"version": 1, "materials": [{"name": "m", "stress_parallax_scale": -2}]})",
        "materials[0].stress_parallax_scale"},
       {R"({"version": 1, "materials": [{"name": "m", "stress_blend": 3}]})", "materials[0].stress_blend"},
+      {R"({"version": 1, "materials": [{"name": "m", "stress_dead_zone": -0.01}]})",
+       "materials[0].stress_dead_zone"},
+      {R"({"version": 1, "materials": [{"name": "m", "stress_compression_range": 0.1, "stress_dead_zone": 0.12}]})",
+       "materials[0].stress_dead_zone"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);

@@ -14,6 +14,7 @@
 #include "ict_kit_no_identities.h"
 #include "ira/face/face_regions.h"
 #include "ira/face/performance.h"
+#include "ira/face/performance_csv.h"
 #include "ira/face/skin_maps.h"
 #include "ira/image/image_io.h"
 #include "ira/rig/face_sequence.h"
@@ -199,6 +200,78 @@ TEST(StressMapsIct, ForeheadWrinklesWithBrowsUpAndCrowsFeetWithASquint) {
   const auto out = ira::test::outputDir("stress");
   saveLinear(out / "forehead_rest_browsup.png", crops({&maps->rest.normal, &maps->compression.normal}, s.foreheadMask, 8));
   saveLinear(out / "crows_feet_rest_squint.png", crops({&maps->rest.normal, &maps->stretch.normal}, s.crowsMask, 8));
+}
+
+// The same on real performance frames: the brow raise of expressive_6s.csv (frame 175,
+// BrowInnerUp 0.77) and the squint of speech_8s.csv (frame 129, EyeSquint 0.29 + CheekSquint
+// 0.49; expressive_6s has no squint). A rig of the three frames (rest, brow raise, squint), every
+// bone's compression set the brow raise and its stretch set the squint.
+TEST(StressMapsIct, WrinklesOnTheBrowRaiseAndSquintOfThePerformances) {
+  const IctStressCase& s = ictCase();
+  const auto perfDir = ira::test::dataPath("performances");
+  auto expressive = face::readPerformanceCsv(perfDir / "expressive_6s.csv");
+  auto speech = face::readPerformanceCsv(perfDir / "speech_8s.csv");
+  ASSERT_TRUE(expressive && speech);
+  face::Performance p;
+  p.shapeNames = face::arkitShapeNames();
+  p.weights = Eigen::MatrixXf::Zero(3, static_cast<Eigen::Index>(p.shapeNames.size()));
+  p.head = p.leftEye = p.rightEye = Eigen::MatrixXf::Zero(3, 3);
+  const std::pair<const face::Performance*, int> rows[2] = {{&*expressive, 175}, {&*speech, 129}};
+  for (int r = 0; r < 2; ++r) {
+    const auto& [src, frame] = rows[r];
+    ASSERT_LT(frame, src->frameCount());
+    for (std::size_t c = 0; c < p.shapeNames.size(); ++c) {
+      const int column = src->shapeIndex(p.shapeNames[c]);
+      if (column >= 0) p.weights(r + 1, static_cast<Eigen::Index>(c)) = src->weights(frame, column);
+    }
+  }
+  auto weightOf = [&](int row, const char* name) { return p.weights(row, p.shapeIndex(name)); };
+  std::printf("brow raise: BrowInnerUp %.2f; squint: EyeSquintLeft %.2f CheekSquintLeft %.2f\n", weightOf(1, "BrowInnerUp"),
+              weightOf(2, "EyeSquintLeft"), weightOf(2, "CheekSquintLeft"));
+  ASSERT_GT(weightOf(1, "BrowInnerUp"), 0.5f);
+  ASSERT_GT(weightOf(2, "CheekSquintLeft"), 0.3f);
+  const face::FaceModel& model = test::ictKitWithoutIdentities();
+  auto dense = rig::makeFaceSequence(model, p);
+  ASSERT_TRUE(dense) << dense.error().message();
+  rig::GameMeshParams gp;
+  gp.targetVertexCount = 1500;
+  const auto game = rig::makeGameMesh(dense->restMesh, gp);
+  ASSERT_TRUE(game);
+  const auto moved = rig::transferSequence(*dense, *game);
+  ASSERT_TRUE(moved);
+  rig::SkinningParams sp;
+  sp.bones = 16;
+  sp.maxIterations = 8;
+  auto solved = rig::decomposeSkinning(*moved, sp);
+  ASSERT_TRUE(solved) << solved.error().message();
+  std::vector<BoneStressFrames> frames(solved->rig.boneCount());
+  for (BoneStressFrames& b : frames) {
+    b.compressionFrame = 1;
+    b.stretchFrame = 2;
+  }
+  StressMapParams mp;
+  mp.width = mp.height = kMapSize;
+  mp.detail = skinMapDetail(s.neutral, *dense, s.skin);
+  const auto maps = extractStressMaps(solved->rig, *dense, frames, mp);
+  ASSERT_TRUE(maps.ok()) << maps.error().message();
+  const double fRest = normalDetailEnergy(maps->rest.normal, s.foreheadMask);
+  const double fBrows = normalDetailEnergy(maps->compression.normal, s.foreheadMask);
+  const double fSquint = normalDetailEnergy(maps->stretch.normal, s.foreheadMask);
+  const double cRest = normalDetailEnergy(maps->rest.normal, s.crowsMask);
+  const double cBrows = normalDetailEnergy(maps->compression.normal, s.crowsMask);
+  const double cSquint = normalDetailEnergy(maps->stretch.normal, s.crowsMask);
+  std::printf("performance frames, normal detail energy (x1e4)  rest / brow raise (expressive 175) / squint (speech 129)\n");
+  std::printf("  forehead    %.3f / %.3f / %.3f  (brow raise / rest %.2f)\n", 1e4 * fRest, 1e4 * fBrows, 1e4 * fSquint,
+              fBrows / fRest);
+  std::printf("  crow's feet %.3f / %.3f / %.3f  (squint / rest %.2f)\n", 1e4 * cRest, 1e4 * cBrows, 1e4 * cSquint,
+              cSquint / cRest);
+  EXPECT_GT(fBrows, 2.0 * fRest);
+  EXPECT_GT(cSquint, 1.2 * cRest);
+  EXPECT_GT(fBrows, fSquint);
+  EXPECT_GT(cSquint, cBrows);
+  const auto out = ira::test::outputDir("stress");
+  saveLinear(out / "forehead_rest_browraise175.png", crops({&maps->rest.normal, &maps->compression.normal}, s.foreheadMask, 8));
+  saveLinear(out / "crows_feet_rest_squint129.png", crops({&maps->rest.normal, &maps->stretch.normal}, s.crowsMask, 8));
 }
 
 // The stress-driven composite: with the notes' 1D area strain, the forehead bones' frame of

@@ -255,6 +255,7 @@ Status saveFlowGraph(const fs::path& path, const FlowGraph& g) {
   root["flow_method"] = g.flowMethod;
   root["voting"] = {{"hat_slope", g.voting.hatSlope},
                     {"stop_fraction", g.voting.stopFraction},
+                    {"floor", voteFloorName(g.voting.floor)},
                     {"initial_maximum", g.initialMaximum},
                     {"threshold", g.threshold}};
   Json regions = Json::array();
@@ -328,7 +329,14 @@ Expected<FlowGraph> loadFlowGraph(const fs::path& path) {
     IRA_TRY_ASSIGN(g.flowMethod, f.string(*it, "flow_method"));
   }
   if (auto it = root.find("voting"); it != root.end()) {
-    IRA_TRY(f.checkKeys(*it, "voting", {"hat_slope", "stop_fraction", "initial_maximum", "threshold"}));
+    IRA_TRY(f.checkKeys(*it, "voting", {"hat_slope", "stop_fraction", "floor", "initial_maximum", "threshold"}));
+    g.voting.floor = VoteFloor::kNone;  // files of the first pass
+    if (auto fl = it->find("floor"); fl != it->end()) {
+      IRA_TRY_ASSIGN(const std::string floorName, f.string(*fl, "voting.floor"));
+      if (!parseVoteFloor(floorName, g.voting.floor)) {
+        return f.bad("voting.floor", "expected \"none\" or \"median\", got \"" + floorName + "\"");
+      }
+    }
     IRA_TRY_ASSIGN(const Json* slope, f.require(*it, "voting", "hat_slope"));
     IRA_TRY_ASSIGN(const double hatSlope, f.positive(*slope, "voting.hat_slope"));
     IRA_TRY_ASSIGN(const Json* stop, f.require(*it, "voting", "stop_fraction"));

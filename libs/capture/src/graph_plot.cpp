@@ -38,11 +38,19 @@ image::Image plotFlowGraph(const FlowGraph& graph, const std::vector<std::vector
   const int height = kMargin * 2 + poses * kPanelHeight + std::max(0, poses - 1) * kGap;
   image::Image img(width, height, 3, 1.0f);
   const auto& palette = face::faceRegionPalette();
+  // What the vote ran on, scaled so that its largest value is near the top.
+  const ConfidenceCurves values = votingValues(graph.curves, graph.voting.floor);
+  float top = 0.0f;
+  for (float v : values.values) {
+    if (!std::isnan(v)) top = std::max(top, v);
+  }
+  const float range = graph.voting.floor == VoteFloor::kNone || !(top > 0) ? 1.0f : 1.1f * top;
   const Vec3f black = Vec3f::Zero(), grid = Vec3f::Constant(0.85f), area = Vec3f::Constant(0.88f);
   for (int s = 0; s < poses; ++s) {
-    const int top = kMargin + s * (kPanelHeight + kGap);
-    const int bottom = top + kPanelHeight - 1;
-    auto yOf = [&](float c) { return float(bottom) - std::clamp(c, 0.0f, 1.0f) * float(kPanelHeight - 1); };
+    const int panelTop = kMargin + s * (kPanelHeight + kGap);
+    const int bottom = panelTop + kPanelHeight - 1;
+    auto yOf = [&](float c) { return float(bottom) - std::clamp(c / range, 0.0f, 1.0f) * float(kPanelHeight - 1); };
+    auto yOfActivation = [&](float a) { return float(bottom) - std::clamp(a, 0.0f, 1.0f) * float(kPanelHeight - 1); };
     auto xOf = [&](int f) { return float(kMargin) + float(f) * dx; };
     // Truth activation.
     if (std::size_t(s) < activation.size()) {
@@ -50,14 +58,14 @@ image::Image plotFlowGraph(const FlowGraph& graph, const std::vector<std::vector
       for (int f = 0; f < std::min<int>(frames, int(a.size())); ++f) {
         const int x = int(std::lround(xOf(f)));
         for (int xx = x; xx < x + std::max(1, int(dx)); ++xx) {
-          for (int y = int(yOf(a[std::size_t(f)])); y <= bottom; ++y) blend(img, xx, y, area);
+          for (int y = int(yOfActivation(a[std::size_t(f)])); y <= bottom; ++y) blend(img, xx, y, area);
         }
       }
     }
-    // Grid: every second, and confidence 0.5.
+    // Grid: every second, and half the value range.
     const int second = std::max(1, int(std::lround(graph.fps)));
-    for (int f = 0; f < frames; f += second) line(img, xOf(f), float(top), xOf(f), float(bottom), grid);
-    line(img, xOf(0), yOf(0.5f), xOf(frames - 1), yOf(0.5f), grid);
+    for (int f = 0; f < frames; f += second) line(img, xOf(f), float(panelTop), xOf(f), float(bottom), grid);
+    line(img, xOf(0), yOf(0.5f * range), xOf(frames - 1), yOf(0.5f * range), grid);
     // Threshold, dashed.
     for (int x = kMargin; x < kMargin + plotWidth; x += 6) {
       line(img, float(x), yOf(graph.threshold), float(x + 2), yOf(graph.threshold), Vec3f::Constant(0.45f));
@@ -66,10 +74,10 @@ image::Image plotFlowGraph(const FlowGraph& graph, const std::vector<std::vector
     for (int r = 0; r < face::kFaceRegionCount; ++r) {
       int previous = -1;
       for (int f = 0; f < graph.frameCount; ++f) {
-        const float c = graph.curves.at(s, r, f);
+        const float c = values.at(s, r, f);
         if (std::isnan(c)) continue;
         if (previous >= 0) {
-          line(img, xOf(previous), yOf(graph.curves.at(s, r, previous)), xOf(f), yOf(c), palette[std::size_t(r)], 0.9f);
+          line(img, xOf(previous), yOf(values.at(s, r, previous)), xOf(f), yOf(c), palette[std::size_t(r)], 0.9f);
         }
         previous = f;
       }
@@ -77,17 +85,20 @@ image::Image plotFlowGraph(const FlowGraph& graph, const std::vector<std::vector
     // Edges.
     for (const StaticEdge& e : graph.staticEdges) {
       if (e.pose != s) continue;
-      const float c = e.region < int(e.confidence.size()) ? e.confidence[std::size_t(e.region)] : e.score;
+      const float c = e.region >= 0 && e.region < face::kFaceRegionCount && e.pose < values.poses &&
+                              e.frame < values.frames && !std::isnan(values.at(e.pose, e.region, e.frame))
+                          ? values.at(e.pose, e.region, e.frame)
+                          : e.score;
       const float x = xOf(e.frame);
       line(img, x, float(bottom), x, yOf(c), palette[std::size_t(e.region)]);
       line(img, x - 1, yOf(c), x + 1, yOf(c), black);
       line(img, x - 1, yOf(c) - 1, x + 1, yOf(c) - 1, black);
     }
     // Frame.
-    line(img, float(kMargin), float(top), float(kMargin + plotWidth), float(top), black);
+    line(img, float(kMargin), float(panelTop), float(kMargin + plotWidth), float(panelTop), black);
     line(img, float(kMargin), float(bottom), float(kMargin + plotWidth), float(bottom), black);
-    line(img, float(kMargin), float(top), float(kMargin), float(bottom), black);
-    line(img, float(kMargin + plotWidth), float(top), float(kMargin + plotWidth), float(bottom), black);
+    line(img, float(kMargin), float(panelTop), float(kMargin), float(bottom), black);
+    line(img, float(kMargin + plotWidth), float(panelTop), float(kMargin + plotWidth), float(bottom), black);
   }
   return img;
 }

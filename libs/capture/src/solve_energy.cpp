@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ira/capture/background_segmentation.h"
 #include "ira/capture/surface_raster.h"
 #include "ira/core/parallel.h"
 #include "ira/flow/flow_field.h"
@@ -99,6 +100,25 @@ bool sampleKnownFlow(const image::Image& flow, float x, float y, Vec2f& out) {
   return true;
 }
 
+bool segmentsBackground(const SolveInput& input, const SolveParams& params) {
+  return params.background == SolveParams::Background::kOn ||
+         (params.background == SolveParams::Background::kAuto && input.uncontrolled);
+}
+
+image::Image backgroundWeight(const SolveInput& input, const PoseState& source, const CaptureCamera& camera,
+                              const image::Image& flow) {
+  std::vector<Vec3f> y(source.x.size());
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = source.world(i).cast<float>();
+  const SurfaceRaster raster = rasterizeSurface(input.mesh.topology, y, camera);
+  image::Image mask(flow.width(), flow.height(), 1, 0.0f);
+  for (int py = 0; py < std::min(flow.height(), raster.height); ++py) {
+    for (int px = 0; px < std::min(flow.width(), raster.width); ++px) mask.at(px, py) = raster.covered(px, py) ? 1.0f : 0.0f;
+  }
+  auto seg = segmentHeadFromBackground(flow, mask);
+  if (!seg) return image::Image(flow.width(), flow.height(), 1, 1.0f);
+  return std::move(seg->weight);
+}
+
 std::vector<int> SolveGraph::degree() const {
   std::vector<int> d(poses.size(), 0);
   for (const Edge& e : edges) {
@@ -156,12 +176,23 @@ QuadraticModel buildModel(const SolveInput& input, const SolveGraph& graph, cons
   std::vector<std::vector<std::vector<float>>> vis(slots);
   parallelFor(0, slots, [&](std::size_t s) { vis[s] = softVisibility(input, states[s], params.visibilityToleranceCm); });
 
+  const bool segment = segmentsBackground(input, params);
   QuadraticModel model;
   model.edges.resize(graph.edges.size());
   parallelFor(0, graph.edges.size(), [&](std::size_t e) {
     const SolveGraph::Edge& edge = graph.edges[e];
-    const PoseState& P = states[std::size_t(edge.p)];
+    // A relit, posed source: p's images on this edge show p moved by (sourceR, sourceT).
+    PoseState posed;
+    std::vector<std::vector<float>> posedVis;
+    if (edge.posedSource) {
+      posed = states[std::size_t(edge.p)];
+      posed.R = edge.sourceR * posed.R;
+      posed.t = edge.sourceR * posed.t + edge.sourceT;
+      posedVis = softVisibility(input, posed, params.visibilityToleranceCm);
+    }
+    const PoseState& P = edge.posedSource ? posed : states[std::size_t(edge.p)];
     const PoseState& Q = states[std::size_t(edge.q)];
+    const auto& visPAll = edge.posedSource ? posedVis : vis[std::size_t(edge.p)];
     QuadraticModel::EdgeTerm& term = model.edges[e];
     term.M.assign(nv, Mat3d::Zero());
     term.m.assign(nv, Vec3d::Zero());
@@ -171,15 +202,22 @@ QuadraticModel buildModel(const SolveInput& input, const SolveGraph& graph, cons
       const SolveEdgeView& ev = (*edge.views)[c];
       if (ev.flow.empty()) continue;
       const CaptureCamera& cam = input.cameras[c];
-      const auto& visP = vis[std::size_t(edge.p)][c];
+      const auto& visP = visPAll[c];
       const auto& visQ = vis[std::size_t(edge.q)][c];
+      // Background segmentation: the flow's confidence times the head weight in p's image.
+      const image::Image segmentation = segment ? backgroundWeight(input, P, cam, ev.flow) : image::Image();
+      auto confidence = [&](double u, double v) {
+        double w = sampleConfidence(ev.confidence, u, v);
+        if (!segmentation.empty()) w *= sampleConfidence(segmentation, u, v);
+        return w;
+      };
       for (std::size_t i = 0; i < nv; ++i) {
         // p -> q: flow the projection of y^p, ray in view c of pose q.
         if (visP[i] > 1e-4f) {
           const Vec2d u = cam.project(P.world(i));
           Vec2d f;
           if (std::isfinite(u.x()) && sampleFlow(ev.flow, u.x(), u.y(), f)) {
-            const double w = visP[i] * sampleConfidence(ev.confidence, u.x(), u.y()) * invC;
+            const double w = visP[i] * confidence(u.x(), u.y()) * invC;
             if (w > 1e-6) {
               const Corr c1 = rayModel(cam, u + f, Q, P.x[i], w, params.corrEpsilon);
               term.M[i] += c1.F;
@@ -201,7 +239,7 @@ QuadraticModel buildModel(const SolveInput& input, const SolveGraph& graph, cons
             }
             ok = ok && sampleFlow(ev.flow, up.x(), up.y(), f) && (up + f - uq).norm() < 0.5;
             if (ok) {
-              const double w = visQ[i] * sampleConfidence(ev.confidence, up.x(), up.y()) * invC;
+              const double w = visQ[i] * confidence(up.x(), up.y()) * invC;
               if (w > 1e-6) {
                 const Corr c2 = rayModel(cam, up, P, Q.x[i], w, params.corrEpsilon);
                 // (x^p - x^q - f)^T F (...) = (d + f)^T F (d + f), d = x^q - x^p.

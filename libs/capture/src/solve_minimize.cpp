@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "ira/capture/solve_trws.h"
 #include "ira/core/check.h"
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
@@ -54,8 +55,22 @@ void fitRigid(const std::vector<Vec3d>& from, const std::vector<Vec3d>& to, cons
   t = ct - R * cf;
 }
 
+const char* solveMethodName(SolveMethod method) { return method == SolveMethod::kTrws ? "trws" : "gauss-newton"; }
+
+std::optional<SolveMethod> parseSolveMethod(std::string_view name) {
+  if (name == "gn" || name == "gauss-newton") return SolveMethod::kGaussNewton;
+  if (name == "trws") return SolveMethod::kTrws;
+  return std::nullopt;
+}
+
 SolveStats minimizeEnergy(const SolveInput& input, const SolveGraph& graph, std::vector<PoseState>& states,
                           const SolveParams& params, bool computeFinalEnergy) {
+  if (params.method == SolveMethod::kTrws) return minimizeEnergyTrws(input, graph, states, params, {}, computeFinalEnergy);
+  return minimizeEnergyGaussNewton(input, graph, states, params, computeFinalEnergy);
+}
+
+SolveStats minimizeEnergyGaussNewton(const SolveInput& input, const SolveGraph& graph, std::vector<PoseState>& states,
+                                     const SolveParams& params, bool computeFinalEnergy) {
   IRA_CHECK(states.size() == graph.poses.size(), "minimizeEnergy: one state per slot");
   const Timer total;
   SolveStats stats;

@@ -5,14 +5,17 @@
 #include <set>
 
 #include "ira/capture/capture_frames.h"
+#include "ira/capture/edge_flows.h"
 #include "ira/capture/ground_truth.h"
 #include "ira/capture/part_mesh.h"
+#include "ira/capture/relit_statics.h"
 #include "ira/capture/surface_raster.h"
 #include "ira/core/check.h"
 #include "ira/core/parallel.h"
 #include "ira/flow/flo_io.h"
 #include "ira/flow/flow_confidence.h"
 #include "ira/image/image_io.h"
+#include "ira/flow/compute_flow.h"
 
 namespace ira::capture {
 namespace fs = std::filesystem;
@@ -63,6 +66,67 @@ ScanView rasterScan(const mesh::Mesh& mesh, const std::vector<Vec3f>& positions,
     }
   }
   return view;
+}
+
+// Section 6: the static edges' flows from the relit, posed static of each frame's key frame (see
+// SolveLoadOptions::relitStatics). Every used view needs relit images (an edge has one source pose
+// for all its views).
+Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoadOptions& options) {
+  if (!options.relitStatics || in.statics.empty() || in.capture.groundTruth.empty()) return {};
+  const fs::path relitJson = in.capture.folder / "static_relit" / "relit.json";
+  std::error_code ec;
+  if (!fs::exists(relitJson, ec)) return {};
+  IRA_TRY_ASSIGN(const RelitStatics relit, loadRelitStatics(relitJson));
+  IRA_TRY_ASSIGN(const GroundTruth truth, loadGroundTruth(in.capture.groundTruth));
+  const fs::path cache = options.relitCacheDir.empty() ? graphDir / "flows" / "relit" : options.relitCacheDir;
+  const EdgeFlowParams flowParams;
+  for (SolveEdge& edge : in.statics) {
+    const int key = relit.keyFrame(edge.q);
+    if (key < 0 || key >= int(truth.head.size())) return Error::invalidInput("relit key frame outside the truth").inFile(relitJson);
+    edge.posedSource = true;
+    edge.sourceR = truth.head[std::size_t(key)].linear().cast<double>();
+    edge.sourceT = truth.head[std::size_t(key)].translation().cast<double>();
+  }
+  std::vector<Status> status(in.viewIndices.size());
+  parallelFor(0, in.viewIndices.size(), [&](std::size_t k) {
+    status[k] = [&]() -> Status {
+      const int view = in.viewIndices[k];
+      const bool rendered = std::find(relit.renderedViews.begin(), relit.renderedViews.end(), view) != relit.renderedViews.end();
+      if (!rendered) {
+        return Error::invalidInput("relit statics have no images for view " + in.cameras[k].name +
+                                   " (render them for every used view)").inFile(relitJson);
+      }
+      const CaptureView& cv = in.capture.views[std::size_t(view)];
+      const double offset = cv.timeOffsetSeconds * in.capture.fps;
+      const fs::path dir = cache / in.cameras[k].name;
+      fs::create_directories(dir);
+      IRA_TRY_ASSIGN(CaptureFrames video, CaptureFrames::open(in.capture, view));
+      for (SolveEdge& edge : in.statics) {
+        const std::string stem = "static_" + in.graph.poseNames[std::size_t(edge.p)] + "_" + frameName(edge.q);
+        const fs::path file = dir / (stem + ".flo"), confFile = dir / (stem + "_conf.exr");
+        SolveEdgeView& ev = edge.views[k];
+        IRA_TRY_ASSIGN(const image::Image frame, video.frame(edge.q));
+        IRA_TRY_ASSIGN(const image::Image source, image::loadImage(relit.image(edge.p, view, edge.q)));
+        if (fs::exists(file, ec) && fs::exists(confFile, ec)) {
+          IRA_TRY_ASSIGN(ev.flow, flow::readFlo(file));
+          IRA_TRY_ASSIGN(ev.confidence, loadConfidence(confFile));
+          continue;
+        }
+        IRA_TRY_ASSIGN(image::Image f, flow::computeFlow(source, frame, flowParams.flow));
+        if (offset != 0.0 && std::size_t(edge.q) < in.temporal.size() + 1 && !in.temporal.empty()) {
+          const int t = std::min(edge.q, int(in.temporal.size()) - 1);
+          f = synchronizeFlow(f, in.temporal[std::size_t(t)].views[k].flow, offset);
+        }
+        ev.confidence = flow::nccConfidence(source, frame, f, flowParams.confidence);
+        ev.flow = std::move(f);
+        IRA_TRY(flow::writeFlo(file, ev.flow));
+        IRA_TRY(image::saveImage(confFile, ev.confidence));
+      }
+      return {};
+    }();
+  });
+  for (const Status& st : status) IRA_TRY(st);
+  return {};
 }
 
 }  // namespace
@@ -125,6 +189,7 @@ Expected<SolveInput> loadSolveInput(const fs::path& graphDir, const face::FaceMo
     in.cameras.push_back(in.capture.views[std::size_t(v)].camera);
   }
   in.mesh = makeSolveMesh(model);
+  in.uncontrolled = in.capture.description.find("uncontrolled") != std::string::npos;
   const int frames = in.graph.frameCount;
   const std::size_t nv = in.viewIndices.size();
   const fs::path full = graphDir / "flows" / "full";
@@ -167,6 +232,8 @@ Expected<SolveInput> loadSolveInput(const fs::path& graphDir, const face::FaceMo
     }();
   });
   for (const Status& s : status) IRA_TRY(s);
+
+  IRA_TRY(useRelitStatics(in, graphDir, options));
 
   in.scans.resize(in.capture.statics.size());
   if (options.scans && !in.capture.groundTruth.empty()) {

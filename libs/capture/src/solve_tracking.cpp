@@ -152,7 +152,9 @@ Expected<TrackingResult> trackPerformance(const SolveInput& input, const Trackin
   }
   key.fixed.assign(key.poses.size(), false);
   key.ground = 0;
-  for (const SolveEdge& e : input.statics) key.edges.push_back({e.p, slotOfFrame[std::size_t(e.q)], share(e.views)});
+  for (const SolveEdge& e : input.statics) {
+    key.edges.push_back({e.p, slotOfFrame[std::size_t(e.q)], share(e.views), e.posedSource, e.sourceR, e.sourceT});
+  }
   std::vector<std::vector<SolveEdgeView>> concatenated(result.keyframes.size());
   for (std::size_t k = 0; k + 1 < result.keyframes.size(); ++k) {
     const int a = result.keyframes[k], b = result.keyframes[k + 1];
@@ -164,6 +166,14 @@ Expected<TrackingResult> trackPerformance(const SolveInput& input, const Trackin
     }
   }
   std::vector<PoseState> keyStates(key.poses.size(), artistPose(input));
+  if (!params.initialTransforms.empty()) {
+    for (std::size_t k = 0; k < key.poses.size(); ++k) {
+      const SolvePoseId id = key.poses[k];
+      if (id.isStatic || std::size_t(id.index) >= params.initialTransforms.size()) continue;
+      keyStates[k].R = params.initialTransforms[std::size_t(id.index)].first;
+      keyStates[k].t = params.initialTransforms[std::size_t(id.index)].second;
+    }
+  }
   if (params.onProgress) params.onProgress("key", 0, 1);
   if (readAll(params.stateDir, key.poses, nv, keyStates)) {
     result.keyFromCache = true;
@@ -181,7 +191,7 @@ Expected<TrackingResult> trackPerformance(const SolveInput& input, const Trackin
   // Stage 2: spans of in-betweens, independently, keyframes fixed.
   const Timer tweenTimer;
   std::vector<std::pair<int, int>> spans;
-  for (std::size_t k = 0; k + 1 < result.keyframes.size(); ++k) {
+  for (std::size_t k = 0; params.tweens && k + 1 < result.keyframes.size(); ++k) {
     if (result.keyframes[k + 1] - result.keyframes[k] > 1) spans.push_back({result.keyframes[k], result.keyframes[k + 1]});
   }
   SolveParams tween = params.solve;

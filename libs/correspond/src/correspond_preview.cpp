@@ -15,6 +15,7 @@ CorrespondParams previewCorrespondParams() {
   p.flow.backend.disVariationalIterations = 5;
   p.warpAllMaps = false;
   p.greyConfidence = true;
+  p.consistencyFill = false;  // one flow less: the Update's time
   return p;
 }
 

@@ -7,7 +7,10 @@
 #include "ira/core/check.h"
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
+#include "ira/correspond/fill_unknown.h"
 #include "ira/flow/fast_blur.h"
+#include "ira/flow/flow_consistency.h"
+#include "ira/flow/noise_estimate.h"
 #include "ira/image/resize.h"
 #include "ira/image/warp.h"
 
@@ -76,9 +79,12 @@ image::Image warpMap(const image::Image& map, const image::Image& d) {
 }
 
 // Flow input of step 2: masks painted black, pinned landmarks as black dots at `pins`, then
-// over-sharpened and (optionally) locally contrast-normalised.
+// over-sharpened and (optionally) locally contrast-normalised, both adapted to the input's own
+// noise (measured first, over the valid pixels).
 image::Image prepareFlowInput(image::Image img, const image::Image& mask, const std::vector<Vec2f>& pins,
                               const LandmarkPairs& pairs, const CorrespondParams& params) {
+  const bool adaptive = params.noiseCoring > 0.0f || params.noiseFloor > 0.0f;
+  const float noise = adaptive ? flow::estimateNoiseSigma(img, mask) : 0.0f;
   if (params.paintMasks && !mask.empty()) paintBlack(img, mask);
   if (params.rasterisePins) {
     for (std::size_t i = 0; i < pins.size() && i < pairs.pinned.size(); ++i) {
@@ -87,13 +93,19 @@ image::Image prepareFlowInput(image::Image img, const image::Image& mask, const 
   }
   const float scale = params.scaleSigmasWithSize ? float(std::max(img.width(), img.height())) / 1024.0f : 1.0f;
   if (params.sharpenAmount > 0.0f) {
-    // image::sharpen's unsharp mask, in + amount (in - G * in), with the OpenCV-backed blur.
+    // image::sharpen's unsharp mask, in + amount (in - G * in), with the OpenCV-backed blur; the
+    // detail soft-thresholded by the noise (coring) first.
     const image::Image blurred = flow::fastGaussianBlur(img, params.sharpenSigma * scale);
     const float amount = params.sharpenAmount;
+    const float t = std::max(0.0f, params.noiseCoring) * noise;
     forEachValue(img.valueCount(), [&](std::size_t i) {
-      img.data()[i] += amount * (img.data()[i] - blurred.data()[i]);
+      const float d = img.data()[i] - blurred.data()[i];
+      const float cored = t > 0.0f ? std::copysign(std::max(std::abs(d) - t, 0.0f), d) : d;
+      img.data()[i] += amount * cored;
     });
   }
+  const float floorSigma = std::max(0.0f, params.noiseFloor) * (1.0f + std::max(0.0f, params.sharpenAmount)) * noise;
+  const float energyFloor = 1e-4f + floorSigma * floorSigma;
   if (params.localNormalizeSigma > 0.0f) {
     const float sigma = params.localNormalizeSigma * scale;
     const image::Image mean = flow::fastGaussianBlur(img, sigma);
@@ -105,7 +117,7 @@ image::Image prepareFlowInput(image::Image img, const image::Image& mask, const 
     });
     energy = flow::fastGaussianBlur(energy, sigma);
     forEachValue(img.valueCount(), [&](std::size_t i) {
-      img.data()[i] = 0.5f + 0.15f * detail.data()[i] / std::sqrt(energy.data()[i] + 1e-4f);
+      img.data()[i] = 0.5f + 0.15f * detail.data()[i] / std::sqrt(energy.data()[i] + energyFloor);
     });
   }
   return img;
@@ -152,6 +164,62 @@ image::Image withOcclusions(const image::Image& mask, int w, int h, const Landma
     if (region.data()[i] > 0.5f) out.data()[i] = 0.0f;
   }
   return out;
+}
+
+// W x H x 1 (full size): 1 where the target albedo (at the flow size, with its mask) has texture
+// above its noise: the local energy G_s * (A - G_s * A)^2 (mean over channels, s =
+// localNormalizeSigma) is at least (textureFill x noise sigma)^2; texels outside the target mask
+// count as known (the flow's result is kept there). Empty when the fill is off.
+image::Image texturedPixels(const ScanMaps& target, const FlowGrid& g, int w, int h, const CorrespondParams& params) {
+  if (params.textureFill <= 0.0f || params.localNormalizeSigma <= 0.0f) return {};
+  const image::Image albedo = shrink(target.albedo, g);
+  const image::Image mask = shrink(target.mask, g);
+  const float noise = flow::estimateNoiseSigma(albedo, mask);
+  const float scale = params.scaleSigmasWithSize ? float(std::max(albedo.width(), albedo.height())) / 1024.0f : 1.0f;
+  const float sigma = params.localNormalizeSigma * scale;
+  const image::Image mean = flow::fastGaussianBlur(albedo, sigma);
+  image::Image sq(albedo.width(), albedo.height(), albedo.channels());
+  forEachValue(sq.valueCount(), [&](std::size_t i) {
+    const float d = albedo.data()[i] - mean.data()[i];
+    sq.data()[i] = d * d;
+  });
+  sq = flow::fastGaussianBlur(sq, sigma);
+  const float threshold = params.textureFill * noise;
+  const float t2 = threshold * threshold;
+  const std::size_t c = std::size_t(albedo.channels());
+  image::Image small(albedo.width(), albedo.height(), 1);
+  forEachValue(small.pixelCount(), [&](std::size_t i) {
+    float v = 0.0f;
+    for (std::size_t k = 0; k < c; ++k) v += sq.data()[i * c + k];
+    const bool outside = !mask.empty() && mask.data()[i] < 0.5f;
+    small.data()[i] = outside || v / float(c) >= t2 ? 1.0f : 0.0f;
+  });
+  return small.width() == w && small.height() == h ? small : image::resize(small, w, h, image::Interpolation::kNearest);
+}
+
+// In place: D's texture-less pixels (known < 0.5) filled per component from the known ones; with
+// kIdentity corners the normal component is 0 on the image edges (u on the left and right
+// columns, v on the top and bottom rows) and the tangential one is free there.
+void fillTextureless(image::Image& d, const image::Image& known, const CorrespondParams& params) {
+  const int w = d.width(), h = d.height();
+  const bool edges = params.prewarp.corners == CornerMode::kIdentity;
+  for (int k = 0; k < 2; ++k) {
+    image::Image component(w, h, 1), knownK = known;
+    forEachValue(component.pixelCount(), [&](std::size_t i) { component.data()[i] = d.data()[2 * i + std::size_t(k)]; });
+    if (edges && k == 0) {
+      for (int y = 0; y < h; ++y) {
+        component.at(0, y) = component.at(w - 1, y) = 0.0f;
+        knownK.at(0, y) = knownK.at(w - 1, y) = 1.0f;
+      }
+    } else if (edges) {
+      for (int x = 0; x < w; ++x) {
+        component.at(x, 0) = component.at(x, h - 1) = 0.0f;
+        knownK.at(x, 0) = knownK.at(x, h - 1) = 1.0f;
+      }
+    }
+    fillUnknown(component, knownK);
+    forEachValue(component.pixelCount(), [&](std::size_t i) { d.data()[2 * i + std::size_t(k)] = component.data()[i]; });
+  }
 }
 
 }  // namespace
@@ -202,6 +270,9 @@ Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMap
   IRA_CHECK(params.flowPasses >= 1, "correspondScans: flowPasses must be >= 1");
   result.displacement = result.prewarp;
   result.flow = image::Image(w, h, 2);
+  step.restart();
+  const image::Image known = params.useFlow ? texturedPixels(target, grid, w, h, params) : image::Image();
+  result.timings.flowInputs += step.seconds();
   for (int pass = 0; params.useFlow && pass < params.flowPasses; ++pass) {
     step.restart();
     // The source seen through the displacement so far; the pre-warp maps target landmark t_i onto
@@ -215,6 +286,25 @@ Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMap
     step.restart();
     // f on target pixels: target p matches the warped source at p + f(p).
     IRA_TRY_ASSIGN(image::Image f, flow::computeFlow(targetInput, pre, params.flow));
+    image::Image passKnown = known;
+    if (params.consistencyFill && pass + 1 == params.flowPasses) {
+      // Forward-backward check of the last pass's flow (flow size): inconsistent pixels join the
+      // texture-less ones in the fill; texels outside the target mask keep the flow.
+      IRA_TRY_ASSIGN(const image::Image back, flow::computeFlow(pre, targetInput, params.flow));
+      const flow::ConsistencyResult c = flow::forwardBackwardConsistency(f, back);
+      image::Image consistent = c.mask;
+      const image::Image targetMask = shrink(target.mask, grid);
+      if (!targetMask.empty()) {
+        forEachValue(consistent.pixelCount(), [&](std::size_t i) {
+          if (targetMask.data()[i] < 0.5f) consistent.data()[i] = 1.0f;
+        });
+      }
+      if (grid.reduced()) consistent = image::resize(consistent, w, h, image::Interpolation::kNearest);
+      if (passKnown.empty()) passKnown = image::Image(w, h, 1, 1.0f);
+      forEachValue(passKnown.pixelCount(), [&](std::size_t i) {
+        passKnown.data()[i] = std::min(passKnown.data()[i], consistent.data()[i]);
+      });
+    }
     if (grid.reduced()) {  // back to full-size pixels: bilinear upsampling, vectors / scale
       f = image::resize(f, w, h, image::Interpolation::kBilinear);
       const float inv = 1.0f / grid.scale;
@@ -222,6 +312,11 @@ Expected<CorrespondResult> correspondScans(const ScanMaps& source, const ScanMap
     }
     result.timings.flow += step.seconds();
     result.displacement = image::composeDisplacements(result.displacement, f);
+    if (!passKnown.empty()) {
+      step.restart();
+      fillTextureless(result.displacement, passKnown, params);
+      result.timings.flow += step.seconds();
+    }
     if (pass == 0) result.flow = std::move(f);
   }
   if (params.useFlow && params.occlusionFill.enabled && params.occlusionFill.fill && !pairs.ids.empty()) {

@@ -94,8 +94,14 @@ image::Image piecewiseAffineDisplacement(const LandmarkPairs& pairs, int width, 
   std::vector<Vec2f> tgt = pairs.target;
   std::vector<Vec2f> src = pairs.source;
   const float w = float(width), h = float(height);
-  for (const Vec2f& c : {Vec2f(0, 0), Vec2f(w, 0), Vec2f(0, h), Vec2f(w, h)}) {
-    // A landmark exactly on a corner wins over the corner.
+  std::vector<Vec2f> frame = {Vec2f(0, 0), Vec2f(w, 0), Vec2f(0, h), Vec2f(w, h)};
+  const int k = std::max(0, params.borderPointsPerEdge);
+  for (int i = 1; i <= k; ++i) {
+    const float t = float(i) / float(k + 1);
+    frame.insert(frame.end(), {Vec2f(t * w, 0), Vec2f(t * w, h), Vec2f(0, t * h), Vec2f(w, t * h)});
+  }
+  for (const Vec2f& c : frame) {
+    // A landmark exactly on a corner (or border point) wins over it.
     if (std::find(tgt.begin(), tgt.end(), c) != tgt.end()) continue;
     tgt.push_back(c);
     src.push_back(cornerMap(c.x(), c.y()).cast<float>());

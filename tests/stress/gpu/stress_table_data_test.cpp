@@ -4,9 +4,14 @@
 // with the expression variants of its skin maps) than the game rig with its rest maps only: PSNR
 // and SSIM over the face, same camera and lights. Reduced sizes to stay fast: a 1500-vertex,
 // 16-bone rig and 256² maps (`ira stress extract` and the bench run the 70-bone / 2K case), 256²
-// renders. The GPU stress (edge length) is the measure the maps were extracted with.
+// renders. The GPU stress (edge length) is the measure the maps were extracted with. The blend's
+// rest dead zone is the rig's measured stress noise (stressNoiseRms against the transferred dense
+// motion); parallax is off (docs/stress.md: parallax by the baked displacement makes even the rest
+// pose worse, 41.29 -> 41.01 dB at frame 0).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -20,6 +25,7 @@
 #include "ira/rig/skinning_decomposition.h"
 #include "ira/stress/skin_detail.h"
 #include "ira/stress/stress_frames.h"
+#include "ira/stress/stress_noise.h"
 #include "ira/stress/gpu/stress_comparison.h"
 #include "ira/stress/stress_sequence.h"
 #include "test_data.h"
@@ -32,6 +38,7 @@ constexpr int kStep = 15;        // frames of the 30 fps performance between sam
 constexpr int kMapSize = 256;
 constexpr std::uint32_t kImage = 256;
 constexpr float kStressRange = 0.2f;  // log units of edge-length stress for the full sets
+constexpr int kMinFramesCloser = 10;  // the must-show: stress maps closer on at least 10 frames
 
 face::Performance everyNth(const face::Performance& p, int step) {
   face::Performance out;
@@ -81,7 +88,13 @@ TEST_F(StressTable, StressMapsBringTheRigCloserToTheDenseSource) {
   const face::SkinMaps neutral = face::makeSkinMaps(dense->restMesh, &weights, skin);
   StressParams measure;
   measure.measure = StressMeasure::kEdgeLengthRatio;  // what the GPU computes at run time
-  const std::vector<BoneStressFrames> frames = selectStressFrames(measureStressSequence(rig, measure), rig);
+  const StressSequence rigStress = measureStressSequence(rig, measure);
+  const std::vector<BoneStressFrames> frames = selectStressFrames(rigStress, rig);
+  // The rig's stress noise: its vertex stress against that of the motion it was solved from.
+  const float deadZone = stressNoiseRms(rigStress, measureStressSequence(*moved, measure));
+  std::printf("rig stress noise (RMS vs the transferred dense motion) %.4f = the blend's dead zone\n", deadZone);
+  ASSERT_GT(deadZone, 0.0f);
+  ASSERT_LT(deadZone, kStressRange);
   StressMapParams mp;
   mp.width = mp.height = kMapSize;
   mp.detail = skinMapDetail(neutral, *dense, skin);
@@ -90,9 +103,11 @@ TEST_F(StressTable, StressMapsBringTheRigCloserToTheDenseSource) {
   std::printf("extracted %zu frames + rest at %d^2 in %.1f s (total %.1f s)\n", maps->bakedFrames.size(), kMapSize,
               maps->seconds, timer.seconds());
 
-  auto compare = StressComparison::create(ctx(), *dense, rig, *maps, neutral, skin, kImage, kStressRange);
+  auto compare = StressComparison::create(ctx(), *dense, rig, *maps, neutral, skin, kImage,
+                                          {.range = kStressRange, .deadZone = deadZone, .parallax = false});
   ASSERT_TRUE(compare) << compare.error().message();
-  std::printf("frame  PSNR stress  PSNR rest  SSIM stress  SSIM rest  (dB over the face, %u px)\n", kImage);
+  std::printf("frame  PSNR stress  PSNR rest  SSIM stress  SSIM rest  mean|s|  w_comp  w_str  (dB over the face, %u px)\n",
+              kImage);
   double psnrStress = 0, psnrRest = 0, ssimStress = 0, ssimRest = 0;
   std::size_t better = 0;
   const auto out = ira::test::outputDir("stress");
@@ -101,9 +116,19 @@ TEST_F(StressTable, StressMapsBringTheRigCloserToTheDenseSource) {
     auto images = (*compare)->render(f);
     ASSERT_TRUE(images) << images.error().message();
     const CompareScores s = StressComparison::score(*images);
-    char line[160];
-    std::snprintf(line, sizeof(line), "%5zu  %11.2f  %9.2f  %11.4f  %9.4f\n", f * kStep, s.psnrStress, s.psnrRest,
-                  s.ssimStress, s.ssimRest);
+    // The frame's rig stress and mean blend weights over the vertices (CPU, as the GPU blends).
+    double meanAbs = 0, wc = 0, ws = 0;
+    for (std::size_t v = 0; v < rigStress.vertexCount; ++v) {
+      const float x = rigStress.value[f * rigStress.vertexCount + v];
+      const float shrunk = x < 0 ? std::min(x + deadZone, 0.0f) : std::max(x - deadZone, 0.0f);
+      meanAbs += std::abs(x);
+      wc += std::clamp(-shrunk / (kStressRange - deadZone), 0.0f, 1.0f);
+      ws += std::clamp(shrunk / (kStressRange - deadZone), 0.0f, 1.0f);
+    }
+    const double nv = double(rigStress.vertexCount);
+    char line[200];
+    std::snprintf(line, sizeof(line), "%5zu  %11.2f  %9.2f  %11.4f  %9.4f  %7.4f  %6.3f  %5.3f\n", f * kStep, s.psnrStress,
+                  s.psnrRest, s.ssimStress, s.ssimRest, meanAbs / nv, wc / nv, ws / nv);
     std::fputs(line, stdout);
     table << line;
     psnrStress += s.psnrStress;
@@ -118,7 +143,8 @@ TEST_F(StressTable, StressMapsBringTheRigCloserToTheDenseSource) {
   const double n = double(dense->frameCount());
   std::printf(" mean  %11.2f  %9.2f  %11.4f  %9.4f   stress better on %zu of %zu frames (%.1f s)\n", psnrStress / n,
               psnrRest / n, ssimStress / n, ssimRest / n, better, dense->frameCount(), timer.seconds());
-  ASSERT_GE(dense->frameCount(), 10u);
+  ASSERT_GE(dense->frameCount(), 12u);
+  EXPECT_GE(better, std::size_t(kMinFramesCloser));
   EXPECT_GT(psnrStress, psnrRest);
   EXPECT_GT(ssimStress, ssimRest);
 }

@@ -19,7 +19,9 @@ layout(set = 0, binding = kBindingStressNormal) uniform sampler2DArray stressNor
 layout(set = 0, binding = kBindingStressAlbedo) uniform sampler2DArray stressAlbedoMaps;
 layout(set = 0, binding = kBindingStressDisplacement) uniform sampler2DArray stressDisplacementMaps;
 
-layout(location = 8) in float inStress;               // interpolated vertex stress (ln L / L_rest)
+// Interpolated vertex stress (ln L / L_rest), shrunk toward 0 by the rest dead zone in the
+// vertex stage (mesh_forward_skin.vert).
+layout(location = 8) in float inStress;
 layout(location = 9) flat in vec4 inStressParams;     // StressHeader::params
 
 vec3 stressWeights() {

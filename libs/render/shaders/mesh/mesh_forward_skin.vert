@@ -36,7 +36,7 @@ layout(std430, set = 0, binding = kBindingStressVertices) readonly buffer Stress
   StressHeader stressHeader;
   float vertexStress[];
 };
-layout(location = 8) out float outStress;
+layout(location = 8) out float outStress;  // [STRESS] shrunk by the dead zone (stress_data.h)
 layout(location = 9) flat out vec4 outStressParams;
 
 void main() {
@@ -48,7 +48,8 @@ void main() {
   outUv = vec2(inUv.x, 1.0 - inUv.y);  // OBJ v-up -> image row 0 at the top
   gl_Position = frame.viewProjection * world;
   outStressParams = stressHeader.params;  // [STRESS] z = 0: no per-vertex values to read
-  outStress = stressHeader.params.z > 0.5 ? vertexStress[gl_VertexIndex] : 0.0;
+  float stress = stressHeader.params.z > 0.5 ? vertexStress[gl_VertexIndex] : 0.0;  // [STRESS] rest dead zone
+  outStress = stress < 0.0 ? min(stress + stressHeader.deadZone.x, 0.0) : max(stress - stressHeader.deadZone.y, 0.0);
 
   // [SKIN] band 1 is a vector (x, y, z) = (c3, c1, c2): rotate it with the model's rotation.
   outShTransmittance = vec4(0.0);

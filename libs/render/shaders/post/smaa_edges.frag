@@ -3,11 +3,17 @@
 // edges of each pixel from luma, colour or depth differences, with SMAA's local contrast
 // adaptation (an edge survives only if its contrast is at least 1/factor of the largest
 // neighbouring one). Depth edges use the 1/depth the forward pass carries in alpha (notes
-// 4215-4232): relative difference above the depth threshold.
+// 4215-4232): relative difference above the depth threshold. Predicated thresholding (SMAA
+// paper section 3.1, SMAA_PREDICATION; off by default): luma / colour edges use the threshold
+// scale * threshold * (1 - strength * depthEdge), depthEdge = 1 where the relative 1/depth
+// difference to that neighbour exceeds the predication threshold: geometric edges stay as
+// sensitive, shading and texture edges need more contrast.
 layout(set = 0, binding = 1) uniform sampler2D colorImage;
 layout(push_constant) uniform Push {
   vec4 params;  // x: threshold, y: mode (0 luma, 1 colour, 2 depth), z: local contrast factor,
                 // w: relative 1/depth threshold
+  vec4 params2;  // x: 1 = predicated thresholding, y: its relative 1/depth threshold,
+                 // z: scale, w: strength
 } pc;
 
 layout(location = 0) out vec2 outEdges;
@@ -39,7 +45,13 @@ void main() {
     return;
   }
   vec2 delta = vec2(contrast(c, left), contrast(c, top));
-  vec2 edges = step(vec2(pc.params.x), delta);
+  vec2 threshold = vec2(pc.params.x);
+  if (pc.params2.x > 0.5) {
+    vec2 depthEdges = step(vec2(pc.params2.y),
+                           vec2(depthContrast(c.a, left.a), depthContrast(c.a, top.a)));
+    threshold = pc.params2.z * pc.params.x * (1.0 - pc.params2.w * depthEdges);
+  }
+  vec2 edges = step(threshold, delta);
   if (edges.x + edges.y == 0.0) {
     outEdges = vec2(0.0);
     return;

@@ -3,7 +3,11 @@
 // for the top edge and the left edge of this pixel, walk along the edge to both ends (up to
 // search steps pixels each way; texel by texel, or two texels a fetch with the search texture),
 // classify the crossing edge at each end, read the coverage areas from the area texture
-// (ira/render/shading/smaa_area_texture.h) and apply SMAA's corner detection.
+// (ira/render/shading/smaa_area_texture.h) and apply SMAA's corner detection. Before that, for a
+// top edge, SMAA's diagonal patterns (section 3.2, "diagonal patterns";
+// ira/render/shading/smaa_diagonal_area.h): a diagonal search in both directions, the crossing
+// edges at both ends and the areas of the area texture's diagonal half; a pixel on a diagonal
+// skips the orthogonal search.
 // Output: r = this pixel takes r of the pixel above, g = the pixel above takes g of this one,
 //         b = this pixel takes b of the pixel on the left, a = the left pixel takes a of this.
 layout(set = 0, binding = 1) uniform sampler2D edgesImage;
@@ -17,6 +21,8 @@ layout(push_constant) uniform Push {
   vec4 params2;  // x: corner rounding in [0, 1] (SMAA_CORNER_ROUNDING / 100; > 1: corner
                  // detection off), y: 1 = search with the search texture (two texels a fetch),
                  // z: its entries - 1
+  vec4 params3;  // x: diagonal search steps each way (0: no diagonal patterns), y: diagonal
+                 // layer (jitter (o, -o)), z: minimum diagonal pixels, w: Dd
 } pc;
 
 layout(location = 0) out vec4 outWeights;
@@ -106,12 +112,88 @@ int search(ivec2 p, ivec2 dir, int channel, int steps, out bool limited) {
   return searchRun(p, dir, channel, steps, limited);
 }
 
+// Diagonal pixels (smaa_diagonal_area.h): up-right (direction 0) = L and T; down-right (1) = T
+// and the right neighbour's L.
+bool diagonalAt(ivec2 q, int direction) {
+  vec2 e = edgesAt(q);
+  if (direction == 0) return e.r > 0.5 && e.g > 0.5;
+  return e.g > 0.5 && edgesAt(q + ivec2(1, 0)).r > 0.5;
+}
+
+// Diagonal pixels after p along dir (up to `steps`); `limited` when the search hit its limit.
+int searchDiagonal(ivec2 p, ivec2 dir, int direction, int steps, out bool limited) {
+  limited = false;
+  for (int i = 1; i <= steps; ++i) {
+    if (!diagonalAt(p + dir * i, direction)) return i - 1;
+  }
+  limited = true;
+  return steps;
+}
+
+bool innerPixel(ivec2 q) {
+  return all(greaterThanEqual(q, ivec2(1))) && all(lessThanEqual(q, gSize - 2));
+}
+
+// End code: 1 horizontal continuation, 2 vertical (smaa_diagonal_area.h).
+int diagonalEnd(bool horizontal, bool vertical) {
+  return (horizontal ? 1 : 0) + (vertical ? 2 : 0);
+}
+
+// The areas of the diagonal through p in `direction`, or (-1, -1) when p is on none (at least
+// pc.params3.z diagonal pixels). Up-right: start = bottom-left end; down-right (mirrored):
+// start = bottom-right end, end = top-left end.
+vec2 diagonalAreas(ivec2 p, int direction) {
+  int steps = int(pc.params3.x);
+  int dd = int(pc.params3.w);
+  ivec2 toStart = direction == 0 ? ivec2(-1, 1) : ivec2(1, 1);
+  ivec2 toEnd = -toStart;
+  int d1, d2;
+  bool limited1 = false, limited2;
+  if (diagonalAt(p, direction)) {
+    d1 = searchDiagonal(p, toStart, direction, min(steps, dd - 2), limited1);
+    d2 = searchDiagonal(p, toEnd, direction, min(steps, dd - 1), limited2);
+  } else if (diagonalAt(p + toEnd, direction)) {
+    // p is the T-only pixel before a horizontal start: the line crosses its column.
+    d1 = -1;
+    d2 = 1 + searchDiagonal(p + toEnd, toEnd, direction, min(steps, dd - 1) - 1, limited2);
+  } else {
+    return vec2(-1.0);
+  }
+  if (d1 + d2 + 1 < int(pc.params3.z)) return vec2(-1.0);
+  ivec2 first = p + toStart * d1, last = p + toEnd * d2;
+  int e1 = 1, e2;
+  if (direction == 0) {
+    if (d1 >= 0) e1 = diagonalEnd(edgesAt(first + ivec2(-1, 1)).g > 0.5,
+                                  edgesAt(first + ivec2(0, 1)).r > 0.5);
+    e2 = diagonalEnd(edgesAt(last + ivec2(1, 0)).g > 0.5, edgesAt(last + ivec2(1, -1)).r > 0.5);
+  } else {
+    if (d1 >= 0) e1 = diagonalEnd(edgesAt(first + ivec2(1, 1)).g > 0.5,
+                                  edgesAt(first + ivec2(1, 1)).r > 0.5);
+    e2 = diagonalEnd(edgesAt(last + ivec2(-1, 0)).g > 0.5, edgesAt(last + ivec2(0, -1)).r > 0.5);
+  }
+  // No code where the search stopped at its limit, or where the run met the image border (no
+  // left edges in column 0 or top edges in row 0: a false vertical / horizontal continuation).
+  if (limited1 || !innerPixel(first + toStart)) e1 = d1 < 0 ? 1 : 0;
+  if (limited2 || !innerPixel(last + toEnd)) e2 = 0;
+  int size = 4 * int(pc.params.y);
+  int block = (2 * int(pc.params3.y) + direction) * 4 * dd;
+  return texelFetch(areaImage, ivec2(size + e1 * dd + d1 + 1, block + e2 * dd + d2), 0).rg;
+}
+
 void main() {
   gSize = textureSize(edgesImage, 0);
   ivec2 p = ivec2(gl_FragCoord.xy);
   int steps = int(pc.params.x);
   vec4 weights = vec4(0.0);
   vec2 e = edgesAt(p);
+  if (e.g > 0.5 && pc.params3.x > 0.5) {  // diagonal patterns first
+    vec2 diagonal = diagonalAreas(p, 0);
+    if (diagonal.x < 0.0) diagonal = diagonalAreas(p, 1);
+    if (diagonal.x >= 0.0) {
+      outWeights = vec4(diagonal, 0.0, 0.0);
+      return;
+    }
+  }
   if (e.g > 0.5) {  // top edge: run along x, other side = the row above
     bool limitedLeft, limitedRight;
     int d1 = search(p, ivec2(-1, 0), 1, steps - 1, limitedLeft);

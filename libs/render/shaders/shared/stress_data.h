@@ -4,10 +4,12 @@
 //
 // Per render vertex w the buffer at kBindingStressVertices holds the vertex stress s_w (ln of the
 // mean neighbour-edge length over its rest value: < 0 compression, > 0 stretch; written every
-// frame by GpuStressDeformer from the skinned positions). mesh_forward.vert reads it by
-// gl_VertexIndex and passes it on interpolated (location 8) with the header's gains (flat,
-// location 9). The forward shader (forward_stress.glsl) blends the three map sets per pixel:
-//   w_compression = clamp(-s * header.x, 0, 1),  w_stretch = clamp(s * header.y, 0, 1),
+// frame by GpuStressDeformer from the skinned positions). mesh_forward_skin.vert reads it by
+// gl_VertexIndex, shrinks it toward 0 by the rest dead zone (s' = -max(-s - deadZone.x, 0) for
+// s < 0, max(s - deadZone.y, 0) for s > 0: stress within the rig's stress noise blends nothing)
+// and passes s' on interpolated (location 8) with the header's gains (flat, location 9). The
+// forward shader (forward_stress.glsl) blends the three map sets per pixel:
+//   w_compression = clamp(-s' * params.x, 0, 1),  w_stretch = clamp(s' * params.y, 0, 1),
 //   w_rest = 1 - w_compression - w_stretch
 // for the normal, albedo and displacement (parallax offset mapping) maps.
 //
@@ -38,7 +40,7 @@ IRA_CONST(uint, kStressLayerStretch, 2)
 IRA_CONST(uint, kStressLayers, 3)
 
 // Floats before the per-vertex values in the buffer (sizeof(StressHeader) / 4).
-IRA_CONST(uint, kStressHeaderFloats, 4)
+IRA_CONST(uint, kStressHeaderFloats, 8)
 
 struct StressHeader {
   // x: compression gain (1 / log units of full compression; 0 = blend off, rest maps only),
@@ -46,6 +48,9 @@ struct StressHeader {
   // the buffer may hold no per-vertex values), w: 1 = parallax offset mapping by the blended
   // displacement (relative to the rest set's).
   vec4 params;
+  // x: compression dead zone, y: stretch dead zone (log units of stress, >= 0; the gains above
+  // are 1 / (range - dead zone), so the full set is still reached at the range); zw: 0.
+  vec4 deadZone;
 };
 
 IRA_SHARED_END

@@ -24,6 +24,7 @@ constexpr VkFormat kAreaFormat = VK_FORMAT_R32G32_SFLOAT;
 struct Push {
   gpu::vec4 params;
   gpu::vec4 params2;  // smaa_weights.frag: corner rounding; smaa_resolve.frag: history filter
+  gpu::vec4 params3;  // smaa_weights.frag: diagonal patterns
 };
 
 class SmaaPassImpl final : public SmaaPass {
@@ -51,7 +52,7 @@ class SmaaPassImpl final : public SmaaPass {
       linearClamp_ = createSampler(ctx, linear);
       const shading::SmaaAreaTexture area = shading::makeSmaaAreaTexture();
       ImageDesc desc;
-      desc.width = std::uint32_t(area.size);
+      desc.width = std::uint32_t(area.width);
       desc.height = std::uint32_t(area.size * area.layers);
       desc.format = kAreaFormat;
       IRA_TRY_ASSIGN(area_, createImage(ctx, desc));
@@ -106,6 +107,8 @@ class SmaaPassImpl final : public SmaaPass {
                     : params_.edges == SmaaEdgeMode::kColor ? 1.0f
                                                             : 2.0f,
                     params_.localContrast, params_.depthThreshold};
+    edges.params2 = {params_.predication ? 1.0f : 0.0f, params_.predicationThreshold,
+                     params_.predicationScale, params_.predicationStrength};
     detail::drawPost(frame, edgesPipeline_, {{&t.ldr, frame.pointSampler}}, {&edges_}, &edges);
     Push weights;
     const int steps = std::clamp(params_.searchSteps, 2, shading::kSmaaMaxDistance);
@@ -120,6 +123,15 @@ class SmaaPassImpl final : public SmaaPass {
     weights.params2 = {
         params_.cornerDetection ? std::clamp(params_.cornerRounding, 0.0f, 1.0f) : 2.0f,
         params_.searchTexture ? 1.0f : 0.0f, float(shading::kSmaaSearchEntries - 1), 0.0f};
+    // Diagonal patterns: steps (0 = off), the diagonal layer of this frame's jitter (o, -o),
+    // the minimum run length and Dd (smaa_area_texture.h).
+    const bool antiDiagonalJitter = jittered && jx == -jy;
+    weights.params3 = {
+        params_.diagonalDetection
+            ? float(std::clamp(params_.diagonalSteps, 1, shading::kSmaaMaxDiagonalDistance - 2))
+            : 0.0f,
+        float(antiDiagonalJitter ? shading::smaaSubsampleLayer(jx) : 0),
+        float(std::max(params_.diagonalMinLength, 2)), float(shading::kSmaaMaxDiagonalDistance)};
     detail::drawPost(frame, weightsPipeline_,
                      {{&edges_, frame.pointSampler},
                       {&area_, frame.pointSampler},

@@ -321,7 +321,7 @@ class Parser {
                           "bent_normal_map", "microstructure_strength", "microstructure_frequency",
                           "cavity_strength", "sh_transmittance", "ambient_sss_strength",  // [SKIN]
                           "stress_maps", "stress_compression_range", "stress_stretch_range", "stress_blend",
-                          "stress_parallax_scale"}));  // [STRESS]
+                          "stress_parallax_scale", "stress_dead_zone"}));  // [STRESS]
     SceneMaterial m;
     if (!c.has("name")) return error(c, "name", "required key is missing: every material needs a name");
     IRA_TRY_ASSIGN(m.name, c.get<std::string>("name"));
@@ -373,6 +373,10 @@ class Parser {
     IRA_TRY_ASSIGN(m.stressStretchRange, number(c, "stress_stretch_range", m.stressStretchRange, 0.0, 10.0, true));
     IRA_TRY_ASSIGN(m.stressBlend, c.getOr<bool>("stress_blend", m.stressBlend));
     IRA_TRY_ASSIGN(m.stressParallaxScale, number(c, "stress_parallax_scale", m.stressParallaxScale, 0.0, 100.0));
+    IRA_TRY_ASSIGN(m.stressDeadZone, number(c, "stress_dead_zone", m.stressDeadZone, 0.0, 10.0));
+    if (m.stressDeadZone >= std::min(m.stressCompressionRange, m.stressStretchRange)) {
+      return error(c, "stress_dead_zone", "must be below both stress ranges (stress_compression_range, stress_stretch_range)");
+    }
     return m;
   }
 
@@ -674,12 +678,13 @@ class Parser {
     }
     if (c.has("post")) {  // [POST] docs/post.md
       IRA_TRY_ASSIGN(const Section q, objectAt(c, "post"));
-      IRA_TRY(checkKeys(q, {"aa", "edge_detection", "bloom_threshold", "bloom_sigma_px", "bloom_intensity",
+      IRA_TRY(checkKeys(q, {"aa", "edge_detection", "smaa_diagonals", "bloom_threshold", "bloom_sigma_px", "bloom_intensity",
                             "grain_intensity", "dof_max_radius_px"}));
       PostSettings& x = s.post;
       IRA_TRY_ASSIGN(x.aa, choice<PostAa>(q, "aa", {"smaa", "t2x", "auto"}, {PostAa::kSmaa1x, PostAa::kT2x, PostAa::kAuto}, x.aa));
       IRA_TRY_ASSIGN(x.edges, choice<PostEdges>(q, "edge_detection", {"luma", "color", "depth"},
                                                 {PostEdges::kLuma, PostEdges::kColor, PostEdges::kDepth}, x.edges));
+      IRA_TRY_ASSIGN(x.smaaDiagonals, q.getOr<bool>("smaa_diagonals", x.smaaDiagonals));  // [POST] diagonals
       IRA_TRY_ASSIGN(x.bloomThreshold, number(q, "bloom_threshold", x.bloomThreshold, 0.0));
       IRA_TRY_ASSIGN(x.bloomSigmaPx, number(q, "bloom_sigma_px", x.bloomSigmaPx, 0.0, 16.0, true));
       IRA_TRY_ASSIGN(x.bloomIntensity, number(q, "bloom_intensity", x.bloomIntensity, 0.0));

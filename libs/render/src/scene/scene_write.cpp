@@ -53,6 +53,7 @@ class Writer {
       j["stress_stretch_range"] = m.stressStretchRange;
       j["stress_blend"] = m.stressBlend;
       j["stress_parallax_scale"] = m.stressParallaxScale;
+      j["stress_dead_zone"] = m.stressDeadZone;
     }
     return j;
   }
@@ -179,6 +180,7 @@ class Writer {
       static const char* kAa[] = {"smaa", "t2x", "auto"};
       static const char* kEdges[] = {"luma", "color", "depth"};
       j["post"] = {{"aa", kAa[static_cast<int>(q.aa)]}, {"edge_detection", kEdges[static_cast<int>(q.edges)]},
+                   {"smaa_diagonals", q.smaaDiagonals},  // [POST] diagonals
                    {"bloom_threshold", q.bloomThreshold}, {"bloom_sigma_px", q.bloomSigmaPx},
                    {"bloom_intensity", q.bloomIntensity}, {"grain_intensity", q.grainIntensity},
                    {"dof_max_radius_px", q.dofMaxRadiusPx}};

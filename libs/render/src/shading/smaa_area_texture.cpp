@@ -74,22 +74,37 @@ Vec2f smaaOrthogonalArea(int e1, int e2, int d1, int d2, float offset) {
 }
 
 SmaaAreaTexture makeSmaaAreaTexture(int maxDistance) {
-  IRA_CHECK(maxDistance >= 1, "makeSmaaAreaTexture: maxDistance must be >= 1");
+  IRA_CHECK(maxDistance >= 2 && maxDistance % 2 == 0,
+            "makeSmaaAreaTexture: maxDistance must be even and >= 2");
   SmaaAreaTexture texture;
   texture.maxDistance = maxDistance;
   texture.size = 4 * maxDistance;
   texture.layers = kSmaaSubsampleLayers;
-  texture.texels.assign(std::size_t(texture.size) * std::size_t(texture.size * texture.layers),
+  texture.diagonalDistance = maxDistance / 2;
+  texture.width = texture.size + 4 * texture.diagonalDistance;
+  texture.texels.assign(std::size_t(texture.width) * std::size_t(texture.size * texture.layers),
                         Vec2f::Zero());
+  const int dd = texture.diagonalDistance;
   for (int layer = 0; layer < texture.layers; ++layer) {
+    const float offset = kSmaaSubsampleOffsets[layer];
     for (int e2 = 0; e2 < 4; ++e2) {
-      for (int d2 = 0; d2 < maxDistance; ++d2) {
-        for (int e1 = 0; e1 < 4; ++e1) {
+      for (int e1 = 0; e1 < 4; ++e1) {
+        for (int d2 = 0; d2 < maxDistance; ++d2) {
           for (int d1 = 0; d1 < maxDistance; ++d1) {
             texture.texels[std::size_t((layer * texture.size + e2 * maxDistance + d2) *
-                                           texture.size +
+                                           texture.width +
                                        (e1 * maxDistance + d1))] =
-                smaaOrthogonalArea(e1, e2, d1, d2, kSmaaSubsampleOffsets[layer]);
+                smaaOrthogonalArea(e1, e2, d1, d2, offset);
+          }
+        }
+        for (int direction : {kSmaaDiagonalUpRight, kSmaaDiagonalDownRight}) {
+          const int row0 = (2 * layer + direction) * 4 * dd + e2 * dd;
+          for (int d2 = 0; d2 < dd; ++d2) {
+            for (int d1 = -1; d1 + 1 < dd; ++d1) {
+              texture.texels[std::size_t((row0 + d2) * texture.width + texture.size +
+                                         e1 * dd + d1 + 1)] =
+                  smaaDiagonalArea(direction, e1, e2, d1, d2, offset);
+            }
           }
         }
       }

@@ -187,6 +187,9 @@ Expected<GpuImage> makeStressArrayFallback(VulkanContext& ctx, StressMapKind kin
   return image;
 }
 
+static_assert(sizeof(gpu::StressHeader) == gpu::kStressHeaderFloats * sizeof(float),
+              "stress_data.h: kStressHeaderFloats must match StressHeader");
+
 Expected<Buffer> createStressVertexBuffer(VulkanContext& ctx, std::uint32_t renderVertices,
                                           const gpu::StressHeader& header) {
   const std::size_t floats = gpu::kStressHeaderFloats + std::max<std::size_t>(renderVertices, 4);
@@ -212,6 +215,10 @@ Expected<GpuStressInstance> uploadStressMaterial(VulkanContext& ctx, const Stres
                                                  std::uint32_t renderVertices) {
   if (!(material.compressionRange > 0.0f) || !(material.stretchRange > 0.0f)) {
     return Error::invalidInput("stress ranges must be > 0").atField("stress");
+  }
+  if (!(material.deadZone >= 0.0f) || material.deadZone >= material.compressionRange ||
+      material.deadZone >= material.stretchRange) {
+    return Error::invalidInput("the stress dead zone must be in [0, range)").atField("stress");
   }
   GpuStressInstance out;
   if (!material.hasMaps()) return out;

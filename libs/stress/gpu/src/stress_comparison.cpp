@@ -40,7 +40,7 @@ Expected<std::unique_ptr<StressComparison>> StressComparison::create(render::Vul
                                                                      const rig::SkinnedRig& rig, const StressMaps& maps,
                                                                      const face::SkinMaps& neutral,
                                                                      const face::SkinMapParams& skin, std::uint32_t size,
-                                                                     float stressRange) {
+                                                                     const CompareBlend& blend) {
   std::unique_ptr<StressComparison> c(new StressComparison());
   c->ctx_ = &ctx;
   c->dense_ = &dense;
@@ -55,7 +55,9 @@ Expected<std::unique_ptr<StressComparison>> StressComparison::create(render::Vul
     game.stress.albedo[s] = &sets[s]->albedo;
     game.stress.displacement[s] = &sets[s]->displacement;
   }
-  game.stress.compressionRange = game.stress.stretchRange = stressRange;
+  game.stress.compressionRange = game.stress.stretchRange = blend.range;
+  game.stress.deadZone = blend.deadZone;
+  game.stress.parallax = blend.parallax;
   IRA_TRY_ASSIGN(c->game_, c->renderer_->addMesh(rig.mesh, game));
   IRA_TRY_ASSIGN(c->deformer_, render::GpuMeshDeformer::create(ctx, rig.mesh, c->renderer_->gpuMesh(c->game_)));
   IRA_TRY_ASSIGN(c->stress_, render::GpuStressDeformer::create(ctx, rig.mesh, c->renderer_->stressBuffer(c->game_)));

@@ -10,21 +10,25 @@
 //  3. Confidence averaged over the twelve facial regions (face_regions.h): the regions are given
 //     on the neutral scan's image (capture region_maps) and "warped to all other static poses
 //     using rough static-to-static optical flow".
-//  4. The greedy voting with the hat function (edge_voting.h) selects static-dynamic edges; all
-//     temporal edges (f, f+1) are kept.
+//  4. The greedy voting with the hat function (edge_voting.h) selects static-dynamic edges, by
+//     default on the confidence above the median over the static poses (VoteFloor::kMedian, Ira's,
+//     edge_voting.h says why); all temporal edges (f, f+1) are kept.
 // Full-resolution flows for the retained edges in every view are edge_flows.h.
 //
 // JSON (graph.json, version 1; issue 12 reads it):
 //   {"version": 1, "capture": "<capture folder>", "fps": 30, "frame_count": F,
 //    "graph_view": 2, "graph_size": [W/4, H/4], "flow_method": "dis-medium",
-//    "voting": {"hat_slope": 0.04, "stop_fraction": 0.2, "initial_maximum": m, "threshold": t},
+//    "voting": {"hat_slope": 0.04, "stop_fraction": 0.2, "floor": "median",
+//               "initial_maximum": m, "threshold": t},     (m, t: of the voting values; a file
+//                                                          without "floor" reads as "none")
 //    "regions": ["forehead", ..., "jaw_R"],
 //    "static_poses": [{"name": "neutral", "frame_stride": 5,
 //                      "frames": [0, 5, ...],                      frames with a flow
 //                      "curves": [[c_r0 at those frames], ... 12]}, ...],
 //    "temporal_edges": F - 1,           (f, f+1) for every f, always all kept
 //    "static_edges": [{"pose": "eyes_closed", "pose_index": 1, "frame": 21, "region": "eye_L",
-//                      "score": 0.93, "iteration": 4, "confidence": [12 per-region values]}, ...]}
+//                      "score": 0.13, "iteration": 4, "confidence": [12 per-region values]}, ...]}
+//   (score: the adjusted voting value when selected; confidence: the flow's curves, as measured)
 // Curves hold NaN as null.
 #include <filesystem>
 #include <functional>
@@ -45,7 +49,7 @@ struct StaticEdge {
   int pose = 0;            // static pose index
   int frame = 0;           // dynamic frame
   int region = 0;          // region that selected it (edge_voting.h)
-  float score = 0.0f;      // adjusted confidence when selected
+  float score = 0.0f;      // adjusted voting value when selected (edge_voting.h votingValues)
   int iteration = 0;
   std::vector<float> confidence;  // 12 per-region confidences of the quarter-resolution flow
 };
@@ -81,11 +85,11 @@ struct GraphBuildParams {
     return p;
   }();
   flow::ConfidenceParams confidence;
-  // Per-pixel confidence used for the region curves: ncc^confidencePower. NCC of a flow between
-  // renderings of smooth skin stays high (~0.8) even where the flow fails, which leaves the
-  // voting no contrast; a power widens the range (0.8^4 = 0.41, 0.95^4 = 0.81) without changing
-  // the order. Ira's choice (1 = the paper's NCC as is); the tracking (issue 12) gets raw NCC.
-  float confidencePower = 4.0f;
+  // Per-pixel confidence used for the region curves: ncc^confidencePower. 1 = the paper's NCC.
+  // (The first pass used 4 to give the literal vote contrast; with the median floor of
+  // VotingParams the raw NCC selects better: docs/capture.md "Voting on what tells the poses
+  // apart".) The tracking (issue 12) gets raw NCC either way.
+  float confidencePower = 1.0f;
   VotingParams voting;
   // Folder of the resumable cache: <cacheDir>/quarter/<pose>_<frame>.flo (and <pose>_regions
   // flows). A file present is read instead of computed. Empty = no cache.

@@ -31,6 +31,7 @@
 #include <memory>
 #include <vector>
 
+#include "ira/capture/solve_method.h"
 #include "ira/capture/solve_problem.h"
 
 namespace ira::capture {
@@ -46,6 +47,13 @@ struct SolveParams {
   double cgTolerance = 1e-5;    // relative residual of the inner linear solve
   bool updateRigid = true;      // section 5.6
   float visibilityToleranceCm = 0.3f;
+  // Section 6 (notes 690-697): multiply each flow's confidence by the soft head / background
+  // segmentation of that flow (background_segmentation.h: affine fit of the flow inside the
+  // projection of the current estimate of the flow's source pose, interior boosted), rebuilt with
+  // the model every outer iteration. kAuto = on when SolveInput::uncontrolled.
+  enum class Background { kAuto, kOn, kOff };
+  Background background = Background::kAuto;
+  SolveMethod method = SolveMethod::kGaussNewton;  // the minimiser of minimizeEnergy (solve_method.h)
 };
 
 // The estimate of one pose: x_i (head coordinates, cm, SolveMesh order) and head -> world.
@@ -61,6 +69,11 @@ struct SolveGraph {
   struct Edge {
     int p = 0, q = 0;  // slots
     std::shared_ptr<const std::vector<SolveEdgeView>> views;  // one per used view
+    // Relit, posed source (SolveEdge::posedSource): p's images on this edge show
+    // sourceR (R_p x + t_p) + sourceT.
+    bool posedSource = false;
+    Mat3d sourceR = Mat3d::Identity();
+    Vec3d sourceT = Vec3d::Zero();
   };
   std::vector<SolvePoseId> poses;
   std::vector<bool> fixed;
@@ -102,6 +115,15 @@ struct EnergyTerms {
 // when any of the four taps is unknown (flow_field.h): a plain bilinear sample mixes the 1e10
 // marker into plausible-looking values next to unknown pixels.
 bool sampleKnownFlow(const image::Image& flow, float x, float y, Vec2f& out);
+
+// Whether `params` segment the background for `input` (Background::kAuto: input.uncontrolled).
+bool segmentsBackground(const SolveInput& input, const SolveParams& params);
+
+// The soft head / background weight (background_segmentation.h) of a flow whose source image shows
+// `source` (the solve mesh at its world positions) in `camera`; all ones where the fit fails
+// (fewer than 3 known flow vectors in the projection).
+image::Image backgroundWeight(const SolveInput& input, const PoseState& source, const CaptureCamera& camera,
+                              const image::Image& flow);
 
 // Soft visibility v_p^c of every vertex of one pose in every used camera (see above).
 std::vector<std::vector<float>> softVisibility(const SolveInput& input, const PoseState& state, float toleranceCm);

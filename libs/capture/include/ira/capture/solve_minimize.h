@@ -9,8 +9,8 @@
 // free poses other than the neutral are updated by the weighted SVD of section 5.6 (notes
 // 675-677): the closest rigid transform taking the artist mesh g to the current world estimate,
 // weights r_i (SolveMesh::rigidity), with the world estimate kept and x re-expressed in the new
-// head frame. The Gaussian TRW-S message passing with lazy model construction is NOT
-// implemented (docs/capture-solve.md).
+// head frame. The paper's Lazy DDMS-TRWS is solve_trws.h; SolveParams::method selects between
+// the two (docs/capture-solve.md, "Lazy DDMS-TRWS").
 #include <vector>
 
 #include "ira/capture/solve_energy.h"
@@ -32,10 +32,15 @@ struct SolveStats {
 };
 
 // Minimises (1) over the free slots of `graph`, starting from and writing to `states` (one per
-// slot; fixed slots are left untouched). Contract: states.size() == graph.poses.size(), every
+// slot; fixed slots are left untouched), by params.method (Lazy DDMS-TRWS with default
+// TrwsParams for SolveMethod::kTrws). Contract: states.size() == graph.poses.size(), every
 // state has input.mesh.size() positions.
 SolveStats minimizeEnergy(const SolveInput& input, const SolveGraph& graph, std::vector<PoseState>& states,
                           const SolveParams& params = {}, bool computeFinalEnergy = true);
+
+// The Gauss-Newton + PCG solve itself (whatever params.method says).
+SolveStats minimizeEnergyGaussNewton(const SolveInput& input, const SolveGraph& graph, std::vector<PoseState>& states,
+                                     const SolveParams& params = {}, bool computeFinalEnergy = true);
 
 // The weighted closest rigid transform (Kabsch / SVD) with R * from_i + t ~ to_i. Contract: equal
 // sizes, positive total weight.

@@ -73,6 +73,13 @@ SolveMesh makeSolveMesh(const face::FaceModel& model, double softRigidity = 0.01
 struct SolveEdge {
   int p = 0, q = 0;
   std::vector<SolveEdgeView> views;
+  // Relit, posed statics (notes 683-689; relit_statics.h): the images of pose p on this edge show
+  // p's at-rest world estimate moved by the world -> world rigid transform (sourceR, sourceT), i.e.
+  // y = sourceR (R_p x + t_p) + sourceT (the head pose the static was rendered with). Identity for
+  // the statics at rest and for temporal edges.
+  bool posedSource = false;
+  Mat3d sourceR = Mat3d::Identity();
+  Vec3d sourceT = Vec3d::Zero();
 };
 
 struct SolveInput {
@@ -84,12 +91,24 @@ struct SolveInput {
   std::vector<SolveEdge> temporal;         // frame f -> f+1 for every f (p = q - 1 = frame slots)
   std::vector<SolveEdge> statics;          // static pose -> frame, as graph.staticEdges
   std::vector<std::vector<ScanView>> scans;  // per static pose, per used view (empty: no scan)
+  // An uncontrolled capture (section 6: arbitrary lighting and background): set by loadSolveInput
+  // when the capture's description says "uncontrolled" (the capture format has no lighting field;
+  // synthetic captures write ", uncontrolled lighting"). Turns on SolveParams::Background::kAuto.
+  bool uncontrolled = false;
 };
 
 struct SolveLoadOptions {
   std::vector<int> views;      // capture view indices; empty = all
   bool neutralOnly = false;    // keep only the neutral's static edges (ablation, notes 7.5)
   bool scans = true;           // rasterise the scan surfaces (needs ground truth static positions)
+  // Section 6 (notes 683-689): when the capture has relit, posed statics (<capture>/static_relit,
+  // relit_statics.h), the static edges' flows are computed from the relit static of the frame's
+  // key frame (DIS variational, full resolution, NCC confidence, synchronised as edge_flows.h) in
+  // every used view (an error if one has no relit images), and the edge records the head pose the
+  // static was drawn with (for a synthetic capture the truth's head of the key frame, as
+  // renderRelitStatics draws it). Flows are cached (a file present is read, not recomputed).
+  bool relitStatics = true;
+  std::filesystem::path relitCacheDir;  // flows cache; empty = <graphDir>/flows/relit
 };
 
 // Reads <graphDir>/graph.json, the capture it names, the full-resolution flows under

@@ -7,6 +7,7 @@
 // chained-temporal-flow baseline that the drift comparison needs.
 #include <filesystem>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "ira/capture/solve_minimize.h"
@@ -21,6 +22,10 @@ struct TrackingParams {
   // whose results are all present is read back instead of solved (resumable).
   std::filesystem::path stateDir;
   std::function<void(const char* stage, std::size_t done, std::size_t total)> onProgress;
+  bool tweens = true;             // false: stop after the keyframe stage (in-betweens stay at the start)
+  // Initial head -> world transforms of the frames (size = frame count; empty = the neutral's,
+  // notes 677). Used by diagnostics (ira_bench_capture_solve_drift: the true transforms).
+  std::vector<std::pair<Mat3d, Vec3d>> initialTransforms;
 };
 
 struct TrackingResult {

@@ -13,7 +13,8 @@ namespace ira::correspond {
 // CorrespondParams of the preview: one flow pass (instead of 2), DIS with variational
 // refinement stopping its patch search at finest scale 1 (half resolution, instead of 0) with 5
 // refinement iterations (instead of 10), albedo and mask warped only (warpAllMaps = false),
-// the confidence from luma (greyConfidence); everything else as CorrespondParams' defaults. Accuracy cost and time are
+// the confidence from luma (greyConfidence), no forward-backward fill (consistencyFill = false:
+// one flow less); everything else as CorrespondParams' defaults. Accuracy cost and time are
 // measured in docs/correspondence.md (bench/correspond: ira_bench_correspond).
 CorrespondParams previewCorrespondParams();
 

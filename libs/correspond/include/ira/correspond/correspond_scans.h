@@ -44,7 +44,12 @@ struct CorrespondParams {
     p.backend.normalizeIntensity = false;
     return p;
   }();
-  PiecewiseAffineParams prewarp;  // step 1 corner handling
+  // Step 1 corner handling; 7 points per image edge besides the corners (borderPointsPerEdge).
+  PiecewiseAffineParams prewarp = [] {
+    PiecewiseAffineParams p;
+    p.borderPointsPerEdge = 7;
+    return p;
+  }();
   // Over-sharpening (unsharp mask, filter.h) of both diffuse inputs of the flow, 0 = off. Strong
   // on purpose: skin albedo has little contrast, and the notes find "plenty of naturally occurring
   // texture in the face, especially when over-sharpened" (on ICT: amount 1 -> mean 1.2 texels,
@@ -56,6 +61,34 @@ struct CorrespondParams {
   // Gaussian of this sigma (pixels). Removes what brightness constancy cannot explain between
   // expressions: blood-flow colour shifts and shading at scales above sigma.
   float localNormalizeSigma = 4.0f;  // pixels (see scaleSigmasWithSize)
+  // Noise-adaptive flow inputs, 0 = off. Each flow input's pixel noise s is estimated from the
+  // image itself (flow/noise_estimate.h: median absolute Laplacian-of-Laplacian response), so no
+  // per-dataset setting is needed. noiseFloor: the local normalisation's energy floor becomes
+  // 1e-4 + (noiseFloor * (1 + sharpenAmount) * s)^2, so that texture-less regions whose only
+  // content is (sharpened) noise stay flat instead of being stretched to full contrast.
+  // noiseCoring: the unsharp detail (in - G * in) is soft-thresholded by noiseCoring * s before it
+  // is multiplied by sharpenAmount (sharpen only above the noise). Off by default: measured on ICT
+  // mouthFunnel at 2048 px it costs 0.12 -> 0.18 mm (the procedural skin's finest texture is at the
+  // level of its s ~ 2e-5 estimate), and on Lee Perry-Smith (s ~ 7.5e-4) it gained only 1.03 ->
+  // 1.02 texels (docs/correspondence.md).
+  float noiseCoring = 0.0f;
+  float noiseFloor = 3.0f;
+  // Texture-less regions, 0 = off (needs localNormalizeSigma > 0): after each flow pass, target
+  // pixels whose albedo has no detail above its own noise (local energy G_s * (A - G_s * A)^2 below
+  // (textureFill x noise sigma)^2, s = localNormalizeSigma, noise as above) give the flow no data:
+  // there it only repeats its initialisation (the pre-warp, wrong outside the landmarks' hull) or
+  // follows noise. Their displacement is replaced by a smooth fill from the textured pixels
+  // (fill_unknown.h); texels outside the target mask keep the flow. With prewarp.corners ==
+  // kIdentity (layouts whose edges map onto themselves, as ScanDistortion's) the displacement's
+  // component normal to the image edge is fixed to 0 on the outermost pixels (the tangential one
+  // slides and is filled).
+  float textureFill = 3.0f;
+  // true: the last pass's flow is also computed backwards (source -> target) and the pixels that
+  // fail the forward-backward check (flow_consistency.h, Sundaram et al.'s constants) are filled
+  // like the texture-less ones (texels outside the target mask keep the flow). One more flow.
+  // Measured at 2048 px (docs/correspondence.md): ICT mouthFunnel 0.120 -> 0.084 mm, jawOpen
+  // 0.094 -> 0.059 mm, Lee Perry-Smith 0.268 -> 0.255 texels. Off in the preview (its time).
+  bool consistencyFill = true;
   // true: sharpenSigma and localNormalizeSigma are scaled by max(W, H) / 1024, so they cover the
   // same skin area at every scan size. false (default): they are pixels as given. Measured on six
   // ICT expressions at 2048 px (docs/correspondence.md): scaling helps jawOpen (0.44 vs 0.56

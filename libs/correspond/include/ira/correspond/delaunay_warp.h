@@ -34,16 +34,24 @@ enum class CornerMode {
 
 struct PiecewiseAffineParams {
   CornerMode corners = CornerMode::kIdentity;
+  // Points spaced evenly along each image edge (between the corners), triangulated with the
+  // corners and mapped like them (identity or the affine fit); 0 = the four corners only. They
+  // keep the triangles between the landmarks' hull and the border small instead of fanning out to
+  // the corners. With kIdentity this also fixes the tangential displacement on the edges to 0,
+  // which a layout whose edges slide along themselves (ScanDistortion) does not satisfy: an
+  // approximation, measured to help on Lee Perry-Smith and ICT jawOpen (docs/correspondence.md).
+  int borderPointsPerEdge = 0;
 };
 
 // width x height x 2 displacement ("u","v", pixels) on the TARGET image: for every target pixel
 // centre p, the triangle of the Delaunay triangulation of {pairs.target} + the 4 image corners
-// (0,0), (W,0), (0,H), (W,H) that contains p, and the point s(p) with the same barycentric
-// coordinates in the triangle of the matching source points (corners mapped per
-// params.corners); d(p) = s(p) - p. So warpImage(source, d) is the source pre-warped into the
-// target's layout, exact for source = A * target + t inside the landmarks' hull (and everywhere
-// with kAffineFit). A pixel that no triangle covers (landmarks outside the image can push the
-// hull's corners inward) gets the corner map (identity or the affine fit).
+// (0,0), (W,0), (0,H), (W,H) (+ params.borderPointsPerEdge points per edge) that contains
+// p, and the point s(p) with the same barycentric coordinates in the triangle of the matching
+// source points (corners and border points mapped per params.corners); d(p) = s(p) - p. So
+// warpImage(source, d) is the source pre-warped into the target's layout, exact for
+// source = A * target + t inside the landmarks' hull (and everywhere with kAffineFit). A pixel
+// that no triangle covers (landmarks outside the image can push the hull's corners inward) gets
+// the corner map (identity or the affine fit).
 // Contract (checked): width, height >= 1; pairs.source.size() == pairs.target.size() >= 3;
 // finite points. Duplicate target points keep the first pair.
 image::Image piecewiseAffineDisplacement(const LandmarkPairs& pairs, int width, int height,

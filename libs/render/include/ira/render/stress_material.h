@@ -26,6 +26,12 @@ struct StressMaterial {
   // set; > 0. Smaller = stronger. Defaults: 0.15 (about -14 % / +16 % mean edge length).
   float compressionRange = 0.15f;
   float stretchRange = 0.15f;
+  // Rest dead zone, log units of stress (>= 0, below both ranges): |stress| up to it blends
+  // nothing (the rest set), beyond it the weight rises linearly to 1 at the range. Set it to the
+  // rig's stress noise (stress::stressNoiseRms: the RMS error of the rig's vertex stress against
+  // the dense motion's), so that the noise of a near-rest pose does not blend in detail extracted
+  // at other frames. Default 0 (the plain linear blend).
+  float deadZone = 0.0f;
   bool enabled = true;          // false: the rest set only (Renderer::setStressEnabled)
   bool parallax = true;         // parallax offset mapping by the displacement sets
   float parallaxScale = 1.0f;   // multiplies the displacement (cm) for the parallax offset

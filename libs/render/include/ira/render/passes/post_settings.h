@@ -14,6 +14,7 @@ enum class PostEdges { kLuma, kColor, kDepth };       // JSON "luma", "color", "
 struct PostSettings {
   PostAa aa = PostAa::kAuto;            // "aa"
   PostEdges edges = PostEdges::kLuma;   // "edge_detection"
+  bool smaaDiagonals = true;            // "smaa_diagonals": SmaaParams::diagonalDetection [POST]
   float bloomThreshold = 0.8f;          // "bloom_threshold", >= 0 (BloomParams)
   float bloomSigmaPx = 6.0f;            // "bloom_sigma_px", (0, 16]
   float bloomIntensity = 0.3f;          // "bloom_intensity", >= 0

@@ -19,9 +19,9 @@
 // SMAA's corner detection / rounding is implemented (SmaaParams::cornerRounding); T2x reads the
 // areas of its frame's subsample offset (smaa_area_texture.h layers) and the history by
 // Catmull-Rom; the run search reads two edge texels per fetch through the generated search
-// texture (SmaaParams::searchTexture). Absent from this pass (issue 7 stays open for them):
-// SMAA's diagonal patterns (the diagonal search and the diagonal half of the area texture), so
-// diagonal edges are reconstructed as runs of short orthogonal steps; predicated thresholding.
+// texture (SmaaParams::searchTexture); diagonal patterns are detected by a diagonal search and
+// read from the diagonal half of the area texture (SmaaParams::diagonalDetection); predicated
+// thresholding is selectable (SmaaParams::predication, off by default).
 
 #include <cstdint>
 #include <memory>
@@ -44,12 +44,28 @@ struct SmaaParams {
   float threshold = 0.1f;       // luma / colour edge threshold (SMAA_THRESHOLD), in [0, 1]
   float localContrast = 2.0f;   // SMAA_LOCAL_CONTRAST_ADAPTATION_FACTOR, >= 1
   float depthThreshold = 0.1f;  // relative 1/depth difference of a depth edge
+  // Predicated thresholding (paper section 3.1, SMAA_PREDICATION; luma and colour edges): the
+  // threshold becomes predicationScale * threshold * (1 - predicationStrength) across a depth
+  // discontinuity (relative 1/depth difference > predicationThreshold) and predicationScale *
+  // threshold elsewhere. Off by default.
+  bool predication = false;
+  float predicationThreshold = 0.01f;  // SMAA_PREDICATION_THRESHOLD (relative 1/depth here)
+  float predicationScale = 2.0f;       // SMAA_PREDICATION_SCALE, >= 1
+  float predicationStrength = 0.4f;    // SMAA_PREDICATION_STRENGTH, in [0, 1]
   // SMAA's corner detection (paper section 3.2): at a real corner of the silhouette (the
   // crossing edge goes on beyond one pixel) the nearer end's area is scaled by cornerRounding
   // (SMAA_CORNER_ROUNDING / 100; 0 = sharp corners, 1 = as without detection).
   bool cornerDetection = true;
   float cornerRounding = 0.25f;
   int searchSteps = 32;
+  // SMAA's diagonal patterns (paper section 3.2; shading/smaa_diagonal_area.h): a 45 degree
+  // staircase of at least diagonalMinLength pixels (both diagonal directions) is rebuilt as one
+  // line from the crossing edges at its ends, with the areas of the area texture's diagonal
+  // half; the orthogonal search is then skipped for that pixel. false: diagonals are runs of
+  // short orthogonal steps.
+  bool diagonalDetection = true;
+  int diagonalSteps = 14;      // pixels searched each way, in [1, kSmaaMaxDiagonalDistance - 2]
+  int diagonalMinLength = 2;   // diagonal pixels in the run, >= 2 (1 would take square corners)
   // Search the runs two edge texels per bilinear fetch, decoded by the generated search texture
   // (shading/smaa_search_texture.h); false: one texelFetch per texel. Same weights either way
   // (smaa_search_texture_test).

@@ -30,10 +30,17 @@
 // get +o and every x moves by +o. As in SMAA, the middle of L and U shapes keeps height 0 and
 // runs without crossings stay unfiltered.
 // Layer k of the texture (rows [k * 4D, (k + 1) * 4D)) holds offset kSmaaSubsampleOffsets[k].
+//
+// Diagonal half (columns [4D, 4D + 4Dd), Dd = D / 2; smaa_diagonal_area.h): the areas of the
+// diagonal patterns, block (layer k, direction r) in rows [(2k + r) 4Dd, (2k + r + 1) 4Dd), texel
+// (e1 * Dd + d1 + 1, e2 * Dd + d2) of the block for end codes e1, e2 and distances
+// d1 in [-1, Dd - 2], d2 in [0, Dd - 1]; offset kSmaaSubsampleOffsets[k] is the jitter x of a
+// frame jittered by (o, -o).
 
 #include <vector>
 
 #include "ira/core/math.h"
+#include "ira/render/shading/smaa_diagonal_area.h"
 
 namespace ira::render::shading {
 
@@ -43,6 +50,8 @@ inline constexpr int kSmaaCrossOther = 2;
 inline constexpr int kSmaaCrossBoth = 3;
 // Longest run end distance stored (d1, d2 in [0, kSmaaMaxDistance)); the shader's search.
 inline constexpr int kSmaaMaxDistance = 32;
+// The diagonal half's Dd (d1 in [-1, Dd - 2], d2 in [0, Dd - 1]).
+inline constexpr int kSmaaMaxDiagonalDistance = kSmaaMaxDistance / 2;
 // The offsets of the texture's layers: 0 (SMAA 1x) and the two T2x offsets -1/4, +1/4 px.
 inline constexpr float kSmaaSubsampleOffsets[3] = {0.0f, -0.25f, 0.25f};
 inline constexpr int kSmaaSubsampleLayers = 3;
@@ -59,19 +68,29 @@ float smaaEndHeight(int crossing);
 Vec2f smaaOrthogonalArea(int e1, int e2, int d1, int d2, float offset = 0.0f);
 
 struct SmaaAreaTexture {
-  int maxDistance = 0;        // D
-  int size = 0;               // 4 * D: width, and height of one layer
-  int layers = 0;             // kSmaaSubsampleLayers
-  std::vector<Vec2f> texels;  // row-major, size wide, size * layers high
+  int maxDistance = 0;          // D
+  int size = 0;                 // 4 * D: width of the orthogonal half, and height of one layer
+  int layers = 0;               // kSmaaSubsampleLayers
+  int diagonalDistance = 0;     // Dd = D / 2
+  int width = 0;                // size + 4 * Dd
+  std::vector<Vec2f> texels;    // row-major, width wide, size * layers high
 
-  // Contract: indices in range.
+  // Orthogonal entry. Contract: indices in range.
   Vec2f at(int e1, int e2, int d1, int d2, int layer = 0) const {
-    return texels[std::size_t((layer * size + e2 * maxDistance + d2) * size +
+    return texels[std::size_t((layer * size + e2 * maxDistance + d2) * width +
                               (e1 * maxDistance + d1))];
+  }
+  // Diagonal entry (direction kSmaaDiagonalUpRight / DownRight, d1 >= -1). Contract: in range.
+  Vec2f atDiagonal(int direction, int e1, int e2, int d1, int d2, int layer = 0) const {
+    const int block = 4 * diagonalDistance;
+    return texels[std::size_t(((2 * layer + direction) * block + e2 * diagonalDistance + d2) *
+                                  width +
+                              size + e1 * diagonalDistance + d1 + 1)];
   }
 };
 
-// Every entry from smaaOrthogonalArea, every layer of kSmaaSubsampleOffsets. Contract: maxDistance >= 1.
+// Every entry from smaaOrthogonalArea and smaaDiagonalArea, every layer of
+// kSmaaSubsampleOffsets. Contract: maxDistance >= 2 and even.
 SmaaAreaTexture makeSmaaAreaTexture(int maxDistance = kSmaaMaxDistance);
 
 }  // namespace ira::render::shading

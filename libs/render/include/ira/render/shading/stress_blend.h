@@ -12,13 +12,16 @@
 
 namespace ira::render::shading {
 
-// (w_rest, w_compression, w_stretch), summing to 1: w_compression = clamp(-stress *
-// compressionGain, 0, 1), w_stretch = clamp(stress * stretchGain, 0, 1) (gains >= 0; at most one
-// of the two is non-zero). stress in log units (ln L / L_rest).
-Vec3f stressBlendWeights(float stress, float compressionGain, float stretchGain);
+// (w_rest, w_compression, w_stretch), summing to 1: with s' = stress shrunk toward 0 by the dead
+// zone (s' = min(stress + deadZone, 0) for stress < 0, max(stress - deadZone, 0) otherwise),
+// w_compression = clamp(-s' * compressionGain, 0, 1), w_stretch = clamp(s' * stretchGain, 0, 1)
+// (gains >= 0; at most one of the two is non-zero). stress and deadZone in log units (ln L /
+// L_rest). The shader does the same (mesh_forward_skin.vert, forward_stress.glsl).
+Vec3f stressBlendWeights(float stress, float compressionGain, float stretchGain, float deadZone = 0.0f);
 
-// The buffer header of a mesh with `material`: gains 1 / range (0 when !enabled), z = 1 when it
-// has maps, w = 1 for parallax (with displacement maps). Contract: ranges > 0.
+// The buffer header of a mesh with `material`: gains 1 / (range - deadZone) (0 when !enabled),
+// z = 1 when it has maps, w = 1 for parallax (with displacement maps); deadZone.xy = the
+// material's dead zone. Contract: ranges > 0, 0 <= deadZone < both ranges.
 gpu::StressHeader stressHeader(const StressMaterial& material);
 
 }  // namespace ira::render::shading

@@ -37,12 +37,20 @@ struct CompareScores {
   double ssimStress = 0.0, ssimRest = 0.0;  // mean SSIM of sRGB luma over the mask (7x7 windows)
 };
 
+// How the rig's stress maps are blended (render::StressMaterial).
+struct CompareBlend {
+  float range = 0.2f;      // compression / stretch range, log units (used without reference maps)
+  float deadZone = 0.0f;   // rest dead zone, log units, [0, range) (e.g. stressNoiseRms of the rig)
+  bool parallax = true;    // parallax offset mapping by the displacement sets (docs/stress.md:
+                           // measured worse than none at 256 px)
+};
+
 class StressComparison {
  public:
   // dense: the source animation (frames as the rig's); rig: the game rig; maps: its extraction
   // (with albedo; displacement drives parallax); neutral/skin: the source's neutral skin maps
   // and their parameters (expression variants are made per frame); size: square image side in
-  // pixels; stressRange: StressMaterial compression/stretch range (log units). All references
+  // pixels; blend: how the sets are blended. All references
   // outlive the object. The rig is skinned on the GPU (GpuSkinning, then GpuMeshDeformer and
   // GpuStressDeformer on its output in the "deform" pass) when it has 4 influences, else on the
   // CPU (rig::skinFrame) and uploaded. The camera frames the front of the dense rest mesh's box;
@@ -51,7 +59,7 @@ class StressComparison {
                                                             const rig::SkinnedRig& rig, const StressMaps& maps,
                                                             const face::SkinMaps& neutral,
                                                             const face::SkinMapParams& skin, std::uint32_t size,
-                                                            float stressRange);
+                                                            const CompareBlend& blend);
   ~StressComparison();
   // The three images of `frame` (< dense.frameCount()). Each call adds the posed source as a new
   // instance (its maps change per frame). Errors: rendering failures.

@@ -1,0 +1,209 @@
+// Diagnosis of the keyframe error of the coupled tracking solve (docs/capture-solve.md, "Drift"):
+// solves only the keyframe stage (statics + keyframes, no in-betweens) of a flow-graph folder in
+// several configurations and splits each keyframe's error into its rigid part (the head transform:
+// |R x + t - M x|, M the true head transform) and its non-rigid part (the head-space shape:
+// |M x - y|), with the rotation error of (R, t) in degrees and the energy terms of (1).
+//   ira_bench_capture_solve_drift --graph GRAPH [--runs base,outer12,trueinit,...] [--out FILE.json]
+// Runs: base (as `ira capture solve`), outer12 (12 outer iterations), trueinit (keyframes start at
+// the true head transforms: the oracle of the initialisation), soft1e4 (rigidity 1e-4 off the rigid
+// vertices), truestatic / truetemporal /
+// trueall (oracle flows on the static edges / temporal edges / both), nowrap (zeta = 0), wrapeps0
+// (the shrink-wrap's eps I part off: point-to-plane only).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "ira/capture/part_mesh.h"
+#include "ira/capture/relit_statics.h"
+#include "ira/capture/solve_evaluation.h"
+#include "ira/capture/surface_raster.h"
+#include "ira/capture/solve_tracking.h"
+#include "ira/core/parallel.h"
+#include "ira/core/timer.h"
+#include "ira/face/ict_facekit.h"
+
+namespace fs = std::filesystem;
+using namespace ira;
+using namespace ira::capture;
+
+namespace {
+
+int fail(const Error& e) {
+  std::fprintf(stderr, "ira_bench_capture_solve_drift: %s\n", e.message().c_str());
+  return 1;
+}
+
+struct Split {
+  double total = 0, rigid = 0, nonrigid = 0, rotationDeg = 0, translationMm = 0;
+};
+
+Split splitError(const SolveInput& input, const PoseState& s, const Affine3f& head, const std::vector<Vec3f>& truth) {
+  Split out;
+  const Mat3d M = head.linear().cast<double>();
+  const Vec3d T = head.translation().cast<double>();
+  double n = 0;
+  for (std::uint32_t i : input.mesh.evaluation) {
+    const Vec3d y = truth[input.mesh.modelVertex[i]].cast<double>();
+    const Vec3d est = s.world(i);
+    const Vec3d trueFrame = M * s.x[i] + T;
+    out.total += 10.0 * (est - y).norm();
+    out.rigid += 10.0 * (est - trueFrame).norm();
+    out.nonrigid += 10.0 * (trueFrame - y).norm();
+    n += 1;
+  }
+  out.total /= n;
+  out.rigid /= n;
+  out.nonrigid /= n;
+  const Mat3d dR = s.R * M.transpose();
+  out.rotationDeg = std::acos(std::clamp((dR.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+  // Translation error at the centroid of the evaluation vertices (head coordinates).
+  Vec3d c = Vec3d::Zero();
+  for (std::uint32_t i : input.mesh.evaluation) c += input.mesh.artist[i];
+  c /= n;
+  out.translationMm = 10.0 * ((s.R * c + s.t) - (M * c + T)).norm();
+  return out;
+}
+
+// Oracle flows (surface_raster.h trueFlow of the drawn meshes, confidence 1) on the temporal and/or
+// static edges: which flows limit the keyframes.
+Status useTrueFlows(SolveInput& input, const face::FaceModel& model, const GroundTruth& truth, bool temporal,
+                    bool statics) {
+  const PartMesh drawn = extractParts(model, syntheticCaptureParts());
+  auto positions = [&](bool isStatic, int index) -> Expected<std::vector<Vec3f>> {
+    IRA_TRY_ASSIGN(const std::vector<Vec3f> all, isStatic ? readStaticPositions(truth, index) : readTruthPositions(truth, index));
+    return drawn.gather(all);
+  };
+  auto replace = [&](SolveEdge& e, bool staticSource) -> Status {
+    IRA_TRY_ASSIGN(const std::vector<Vec3f> a, positions(staticSource, e.p));
+    IRA_TRY_ASSIGN(const std::vector<Vec3f> b, positions(false, e.q));
+    for (std::size_t c = 0; c < input.cameras.size(); ++c) {
+      e.views[c].flow = trueFlow(drawn.mesh, a, b, input.cameras[c]);
+      e.views[c].confidence = image::Image(e.views[c].flow.width(), e.views[c].flow.height(), 1, 1.0f);
+    }
+    return {};
+  };
+  if (temporal) {
+    for (SolveEdge& e : input.temporal) IRA_TRY(replace(e, false));
+  }
+  if (statics) {
+    for (SolveEdge& e : input.statics) IRA_TRY(replace(e, true));
+  }
+  return {};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fs::path data = std::getenv("IRA_DATA") ? fs::path(std::getenv("IRA_DATA")) : fs::path(IRA_BENCH_DATA_DIR);
+  fs::path graphDir, out = "capture_solve_drift.json";
+  std::string runs = "base,outer12,trueinit";
+  std::vector<int> views;
+  bool renderRelit = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (a == "--graph") graphDir = next();
+    else if (a == "--runs") runs = next();
+    else if (a == "--out") out = next();
+    else if (a == "--render-relit") renderRelit = true;
+    else if (a == "--views") {
+      std::stringstream ss(next());
+      for (std::string v; std::getline(ss, v, ',');) views.push_back(std::atoi(v.c_str()));
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  if (graphDir.empty()) return std::fprintf(stderr, "--graph DIR is required\n"), 2;
+  face::IctLoadOptions load;
+  load.identities = false;
+  auto model = face::loadIctFaceKit(data / "ict-facekit", load);
+  if (!model) return fail(model.error());
+  if (renderRelit) {
+    // The capture's relit, posed statics (relit_statics.h) with the parameters of
+    // `ira synth capture ... --renderer cpu` (even lighting, skin maps 512, seed 1).
+    auto graph = loadFlowGraph(graphDir / "graph.json");
+    if (!graph) return fail(graph.error());
+    auto capture = loadCapture(graph->capture);
+    if (!capture) return fail(capture.error());
+    auto t = loadGroundTruth(capture->groundTruth);
+    if (!t) return fail(t.error());
+    SyntheticCaptureParams cp;
+    cp.renderer = CaptureRenderer::kCpu;
+    cp.width = capture->views[0].camera.width;
+    cp.height = capture->views[0].camera.height;
+    cp.views = capture->viewCount();
+    const Timer timer;
+    auto relit = renderRelitStatics(nullptr, *model, *capture, *t, cp);
+    if (!relit) return fail(relit.error());
+    std::printf("relit statics: %s (%.1f s)\n", relit->folder.string().c_str(), timer.seconds());
+  }
+  SolveLoadOptions lo;
+  lo.views = views;
+  auto input0 = loadSolveInput(graphDir, *model, lo);
+  if (!input0) return fail(input0.error());
+  auto truth = loadGroundTruth(input0->capture.groundTruth);
+  if (!truth) return fail(truth.error());
+  std::vector<std::vector<Vec3f>> truthFrames;
+  for (int f = 0; f < input0->graph.frameCount; ++f) {
+    auto t = readTruthPositions(*truth, f);
+    if (!t) return fail(t.error());
+    truthFrames.push_back(std::move(*t));
+  }
+  nlohmann::json report;
+  std::stringstream ss(runs);
+  for (std::string run; std::getline(ss, run, ',');) {
+    SolveInput input = *input0;
+    if (run == "truestatic" || run == "truetemporal" || run == "trueall") {
+      if (Status st = useTrueFlows(input, *model, *truth, run != "truestatic", run != "truetemporal"); !st) return fail(st.error());
+    }
+    input.mesh.rigidity = makeSolveMesh(*model, run == "soft1e4" ? 1e-4 : 0.01).rigidity;
+    TrackingParams tp;
+    tp.tweens = false;
+    if (run == "outer12") tp.solve.outerIterations = 12;
+    if (run == "nowrap") tp.solve.zeta = 0.0;
+    if (run == "wrapeps0") tp.solve.wrapEpsilon = 0.0;  // point-to-plane only: no tangential pull
+    if (run == "trueinit") {
+      for (const Affine3f& h : truth->head) tp.initialTransforms.push_back({h.linear().cast<double>(), h.translation().cast<double>()});
+    }
+    const Timer timer;
+    auto result = trackPerformance(input, tp);
+    if (!result) return fail(result.error());
+    nlohmann::json j;
+    j["seconds"] = timer.seconds();
+    std::printf("%s (%.1f s)\n  frame  total  rigid  nonrigid  rot(deg)  trans(mm)\n", run.c_str(), timer.seconds());
+    std::vector<double> totals;
+    for (int f : result->keyframes) {
+      const Split e = splitError(input, result->frames[std::size_t(f)], truth->head[std::size_t(f)], truthFrames[std::size_t(f)]);
+      totals.push_back(e.total);
+      std::printf("  %5d  %5.3f  %5.3f  %8.3f  %8.3f  %8.3f\n", f, e.total, e.rigid, e.nonrigid, e.rotationDeg, e.translationMm);
+      j["keyframes"].push_back({{"frame", f}, {"total_mm", e.total}, {"rigid_mm", e.rigid}, {"nonrigid_mm", e.nonrigid},
+                                {"rotation_deg", e.rotationDeg}, {"translation_mm", e.translationMm}});
+    }
+    double mean = 0;
+    for (double t : totals) mean += t;
+    mean /= double(std::max<std::size_t>(1, totals.size()));
+    auto es = staticErrors(input, *truth, result->statics);
+    if (!es) return fail(es.error());
+    std::printf("  keyframe mean %.3f mm, statics %.3f mm\n", mean, es->meanMm);
+    for (const auto& it : result->keyStats.iterations) {
+      std::printf("    E %.5g (corr %.4g shape %.4g wrap %.4g ground %.4g) cg %d\n", it.energy.total(), it.energy.corr,
+                  it.energy.shape, it.energy.wrap, it.energy.ground, it.cgIterations);
+    }
+    const EnergyTerms& fe = result->keyStats.finalEnergy;
+    std::printf("    final E %.5g (corr %.4g shape %.4g wrap %.4g ground %.4g)\n", fe.total(), fe.corr, fe.shape, fe.wrap, fe.ground);
+    j["keyframe_mean_mm"] = mean;
+    j["static_mean_mm"] = es->meanMm;
+    j["final_energy"] = {{"corr", fe.corr}, {"shape", fe.shape}, {"wrap", fe.wrap}, {"ground", fe.ground}};
+    report[run] = j;
+    std::fflush(stdout);
+    std::ofstream(out) << report.dump(1) << "\n";
+  }
+  return 0;
+}
