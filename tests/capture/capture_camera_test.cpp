@@ -51,6 +51,18 @@ TEST(CaptureCamera, DistortionAndBehindTheCamera) {
   EXPECT_TRUE(std::isnan(cv.project(cv.R.transpose() * (Vec3d(0, 0, -1) - cv.t)).x()));
 }
 
+TEST(CaptureCamera, PixelRayInvertsTheDistortedProjection) {
+  CaptureCamera cv = cameraFromRender(testCamera(), 320, 180);
+  cv.distortion = {-0.12, 0.03, 0.001, -0.0015, 0.0};
+  for (const Vec3d& p : {Vec3d(0, 0, 0), Vec3d(3, -4, 5), Vec3d(-6, 2, -1)}) {
+    const Vec2d uv = cv.project(p);
+    const Vec3d ray = cv.pixelRay(uv.x(), uv.y());
+    EXPECT_NEAR(ray.norm(), 1.0, 1e-12);
+    const Vec3d expected = (p - cv.centre()).normalized();
+    EXPECT_LT((ray - expected).norm(), 1e-6) << p.transpose();
+  }
+}
+
 TEST(CaptureCamera, ScalingKeepsPixelAreaGeometry) {
   const CaptureCamera full = cameraFromRender(testCamera(), 320, 180);
   const CaptureCamera quarter = scaleCamera(full, 80, 45);

@@ -11,6 +11,23 @@ Vec3d CaptureCamera::centre() const { return -R.transpose() * t; }
 
 Vec3d CaptureCamera::toCamera(const Vec3d& world) const { return R * world + t; }
 
+Vec3d CaptureCamera::pixelRay(double u, double v) const {
+  const double xd = (u - cx) / fx, yd = (v - cy) / fy;
+  double x = xd, y = yd;
+  const auto& k = distortion;
+  if (k[0] != 0 || k[1] != 0 || k[2] != 0 || k[3] != 0 || k[4] != 0) {
+    for (int it = 0; it < 10; ++it) {
+      const double r2 = x * x + y * y;
+      const double radial = 1 + k[0] * r2 + k[1] * r2 * r2 + k[4] * r2 * r2 * r2;
+      const double dx = 2 * k[2] * x * y + k[3] * (r2 + 2 * x * x);
+      const double dy = k[2] * (r2 + 2 * y * y) + 2 * k[3] * x * y;
+      x = (xd - dx) / radial;
+      y = (yd - dy) / radial;
+    }
+  }
+  return (R.transpose() * Vec3d(x, y, 1.0)).normalized();
+}
+
 Vec2d CaptureCamera::project(const Vec3d& world) const {
   const Vec3d c = toCamera(world);
   if (!(c.z() > 0.0)) return Vec2d::Constant(std::numeric_limits<double>::quiet_NaN());

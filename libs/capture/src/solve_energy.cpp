@@ -13,24 +13,6 @@ namespace ira::capture {
 
 namespace {
 
-// World direction of the ray through OpenCV pixel (u, v) (distortion inverted by fixed point).
-Vec3d pixelRay(const CaptureCamera& cam, double u, double v) {
-  const double xd = (u - cam.cx) / cam.fx, yd = (v - cam.cy) / cam.fy;
-  double x = xd, y = yd;
-  const auto& k = cam.distortion;
-  if (k[0] != 0 || k[1] != 0 || k[2] != 0 || k[3] != 0 || k[4] != 0) {
-    for (int it = 0; it < 10; ++it) {
-      const double r2 = x * x + y * y;
-      const double radial = 1 + k[0] * r2 + k[1] * r2 * r2 + k[4] * r2 * r2 * r2;
-      const double dx = 2 * k[2] * x * y + k[3] * (r2 + 2 * x * x);
-      const double dy = k[2] * (r2 + 2 * y * y) + 2 * k[3] * x * y;
-      x = (xd - dx) / radial;
-      y = (yd - dy) / radial;
-    }
-  }
-  return (cam.R.transpose() * Vec3d(x, y, 1.0)).normalized();
-}
-
 bool sampleFlow(const image::Image& flow, double u, double v, Vec2d& out) {
   Vec2f f;
   if (!sampleKnownFlow(flow, float(u + 0.5), float(v + 0.5), f)) return false;
@@ -71,7 +53,7 @@ struct Corr {
 // source estimate xp (head coordinates), weight = v tau / |C|.
 Corr rayModel(const CaptureCamera& cam, const Vec2d& target, const PoseState& q, const Vec3d& xp, double weight,
               double eps) {
-  const Vec3d r = q.R.transpose() * pixelRay(cam, target.x(), target.y());
+  const Vec3d r = q.R.transpose() * cam.pixelRay(target.x(), target.y());
   const Vec3d o = q.R.transpose() * (cam.centre() - q.t);
   const Mat3d P = Mat3d::Identity() - r * r.transpose();
   return {weight * (P + eps * Mat3d::Identity()), P * (o - xp)};

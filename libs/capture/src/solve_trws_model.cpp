@@ -9,25 +9,6 @@ namespace ira::capture {
 
 namespace {
 
-// World direction of the ray through OpenCV pixel (u, v), distortion inverted by fixed point
-// (the camera model of capture_camera.h).
-Vec3d pixelRay(const CaptureCamera& cam, double u, double v) {
-  const double xd = (u - cam.cx) / cam.fx, yd = (v - cam.cy) / cam.fy;
-  double x = xd, y = yd;
-  const auto& k = cam.distortion;
-  if (k[0] != 0 || k[1] != 0 || k[2] != 0 || k[3] != 0 || k[4] != 0) {
-    for (int it = 0; it < 10; ++it) {
-      const double r2 = x * x + y * y;
-      const double radial = 1 + k[0] * r2 + k[1] * r2 * r2 + k[4] * r2 * r2 * r2;
-      const double dx = 2 * k[2] * x * y + k[3] * (r2 + 2 * x * x);
-      const double dy = k[2] * (r2 + 2 * y * y) + 2 * k[3] * x * y;
-      x = (xd - dx) / radial;
-      y = (yd - dy) / radial;
-    }
-  }
-  return (cam.R.transpose() * Vec3d(x, y, 1.0)).normalized();
-}
-
 // OpenCV pixel (u, v) -> Ira sample position (u + 0.5, v + 0.5).
 bool flowAt(const image::Image& flow, const Vec2d& u, Vec2d& out) {
   Vec2f f;
@@ -92,7 +73,7 @@ CorrDirection buildCorrDirection(const SolveInput& input, const std::vector<Solv
       if (seg) conf *= confidenceAt(*seg, fromP ? us : ut);
       const double w = vis * conf * invC * sourceWeight[i];
       if (w <= 1e-6) continue;
-      const Vec3d r = target.R.transpose() * pixelRay(cam, ut.x(), ut.y());
+      const Vec3d r = target.R.transpose() * cam.pixelRay(ut.x(), ut.y());
       const Mat3d P = Mat3d::Identity() - r * r.transpose();
       const Mat3d F = w * (P + params.corrEpsilon * Mat3d::Identity());
       const Vec3d fv = P * (origin - source.x[i]);  // (3)

@@ -38,6 +38,9 @@ struct CaptureCamera {
   // OpenCV pixel (u, v) of a world point, with distortion. Points at or behind the camera
   // (z <= 0) give NaN.
   Vec2d project(const Vec3d& world) const;
+  // Unit world direction of the ray through OpenCV pixel (u, v): the inverse of project's
+  // distortion by 10 fixed-point steps (exact for the ideal pinhole).
+  Vec3d pixelRay(double u, double v) const;
 };
 
 // OpenCV intrinsics/extrinsics of a render camera for a width x height image (see above).
