@@ -131,14 +131,16 @@ struct SceneMaterial {
   // {rest,compression,stretch}_{normal,albedo,displacement}.exr), the log units of edge-length
   // stress for the full compression / stretch sets ("stress_compression_range",
   // "stress_stretch_range", > 0, default 0.15), the blend switch ("stress_blend", true; false =
-  // rest set only), the parallax scale ("stress_parallax_scale", >= 0, 1; 0 = no parallax) and the
+  // rest set only), the parallax scale ("stress_parallax_scale", >= 0, default 0 = no parallax:
+  // parallax by the baked displacement sets measured worse than none on the ICT game rig,
+  // docs/stress.md; 1 = the full displacement) and the
   // rest dead zone ("stress_dead_zone", >= 0, default 0: |stress| below it blends nothing; set it to
   // the rig's measured stress noise, stress_noise.h).
   std::filesystem::path stressMaps;
   float stressCompressionRange = 0.15f;
   float stressStretchRange = 0.15f;
   bool stressBlend = true;
-  float stressParallaxScale = 1.0f;
+  float stressParallaxScale = 0.0f;
   float stressDeadZone = 0.0f;
 
   bool operator==(const SceneMaterial&) const = default;
