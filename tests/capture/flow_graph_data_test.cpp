@@ -37,10 +37,18 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SpeechCapture {
+  fs::path dir;  // the capture folder; its graph/flows/ holds the cached flows
   Capture capture;
   FlowGraph graph;
   GroundTruth truth;
 };
+
+// ctest runs each test of this binary as its own process, in parallel: every test renders and
+// caches into its own folder (outputDir("capture") / "speech_capture_<test>").
+fs::path speechCaptureDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return ira::test::outputDir("capture") / ("speech_capture_" + (info ? std::string(info->name()) : std::string("none")));
+}
 
 const SpeechCapture& speech() {
   static const SpeechCapture data = [] {
@@ -54,7 +62,8 @@ const SpeechCapture& speech() {
     params.renderer = CaptureRenderer::kCpu;
     params.noiseSigma = 0.004f;
     params.syncJitterFrames = 0.4f;
-    const fs::path dir = ira::test::outputDir("capture") / "speech_capture";
+    const fs::path dir = speechCaptureDir();
+    d.dir = dir;
     const Timer timer;
     if (std::getenv("IRA_CAPTURE_REUSE") != nullptr && loadCapture(dir)) {  // developer shortcut
       d.capture = *loadCapture(dir);
@@ -302,7 +311,7 @@ TEST(FlowGraphConfidence, NccFlagsFlowFailuresOnStaticDynamicPairs) {
   auto frames = CaptureFrames::open(d.capture, view);
   ASSERT_TRUE(frames);
   std::vector<double> oneMinus, epe;
-  const fs::path cache = ira::test::outputDir("capture") / "speech_capture" / "graph" / "flows" / "quarter";
+  const fs::path cache = d.dir / "graph" / "flows" / "quarter";
   for (const char* poseName : {"neutral", "eyes_closed", "jaw_open", "smile"}) {
     const int s = d.capture.staticIndex(poseName);
     ASSERT_GE(s, 0);
