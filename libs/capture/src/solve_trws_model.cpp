@@ -1,3 +1,4 @@
+#include "ira/capture/shrink_wrap_sample.h"
 #include "ira/capture/solve_trws_model.h"
 
 #include <algorithm>
@@ -99,27 +100,11 @@ WrapTerm buildWrapTerm(const SolveInput& input, int staticIndex, const PoseState
   out.b.assign(nv, Vec3d::Zero());
   for (std::size_t i = 0; i < nv; ++i) {
     if (sourceWeight[i] <= 0) continue;
-    const Vec3d y = state.world(i);
-    Vec3d nsum = Vec3d::Zero(), dsum = Vec3d::Zero();
-    double wsum = 0;
-    for (std::size_t c = 0; c < input.cameras.size() && c < scans.size(); ++c) {
-      const float v = vis[c][i];
-      if (v <= 0) continue;
-      const Vec2d uv = input.cameras[c].project(y);
-      const int px = int(std::lround(uv.x())), py = int(std::lround(uv.y()));
-      const ScanView& sv = scans[c];
-      if (!(px >= 0 && py >= 0 && px < sv.covered.width() && py < sv.covered.height())) continue;
-      if (sv.covered.at(px, py) < 0.5f) continue;
-      const Vec3d d(sv.position.at(px, py, 0), sv.position.at(px, py, 1), sv.position.at(px, py, 2));
-      const Vec3d n(sv.normal.at(px, py, 0), sv.normal.at(px, py, 1), sv.normal.at(px, py, 2));
-      const double omega = v * std::exp(-(d - y).squaredNorm());
-      nsum += omega * (state.R.transpose() * n);
-      dsum += omega * (state.R.transpose() * (d - state.t));
-      wsum += omega;
-    }
-    if (wsum <= 1e-9 || nsum.norm() <= 1e-12) continue;
-    const Vec3d n = nsum.normalized();
-    const Vec3d d = dsum / wsum;
+    ShrinkWrapSample sample;
+    if (!shrinkWrapSample(input.cameras, scans, vis, state, i, sample)) continue;
+    const Vec3d& n = sample.normal;
+    const Vec3d& d = sample.point;
+    const double wsum = sample.weight;
     const double g = sourceWeight[i] * wsum;  // (11)
     const Mat3d W = params.zeta * balance * g * (n * n.transpose() + params.wrapEpsilon * Mat3d::Identity());
     out.D[i] = W;
