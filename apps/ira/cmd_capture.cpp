@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "data_locator.h"
 #include "ira/capture/edge_flows.h"
+#include "ira/capture/facs_static_poses.h"  // [FACS]
 #include "ira/capture/flow_graph.h"
 #include "ira/capture/graph_evaluation.h"
 #include "ira/capture/graph_plot.h"
@@ -42,6 +43,7 @@ struct SynthCaptureOptions {
   int skinMapSize = 512;
   bool noTruthPositions = false;
   std::uint32_t seed = 1;
+  std::string statics = "default";  // [FACS] default | facs
   fs::path out;
 };
 
@@ -106,6 +108,7 @@ Status runSynthCapture(const SynthCaptureOptions& o) {
   params.skinMapSize = o.skinMapSize;
   params.writeTruthPositions = !o.noTruthPositions;
   params.seed = o.seed;
+  if (o.statics == "facs") params.statics = capture::facsStaticPoses();  // [FACS]
 
   face::FaceModel model;
   fs::path ictFolder;
@@ -125,6 +128,11 @@ Status runSynthCapture(const SynthCaptureOptions& o) {
     IRA_TRY_ASSIGN(model, face::loadIctFaceKit(ictFolder, load));
   } else {
     logWarn("ira synth capture: no ICT-FaceKit found, using the built-in procedural head");
+    if (o.statics == "facs") {
+      return Error::invalidInput("--statics facs needs ICT-FaceKit expression shapes; the built-in head has only "
+                                 "neutral, eyes_closed, jaw_open and smile (pass --ict DIR or --data DIR)")
+          .atField("--statics");
+    }
     model = face::makeSyntheticSubject();
     params.statics = {};  // the defaults need ICT shapes; keep those the built-in head has
     for (capture::StaticPose pose : {capture::StaticPose{"neutral", {}, 5, {}, {}},
@@ -239,6 +247,7 @@ Status runGraph(const GraphOptions& o) {
 
 void addCaptureSolveCommand(CLI::App& capture);  // [SOLVE] cmd_capture_solve.cpp
 void addCaptureTransferCommand(CLI::App& capture);  // [CAPGRAPH] cmd_capture_transfer.cpp
+void addCaptureRelightCommand(CLI::App& capture);  // [RELIT] cmd_capture_relight.cpp
 
 void addCaptureCommand(CLI::App& app) {
   static SynthCaptureOptions s;
@@ -271,6 +280,9 @@ void addCaptureCommand(CLI::App& app) {
   synth->add_option("--skin-map-size", s.skinMapSize, "Procedural skin map size")->check(CLI::Range(64, 4096))->capture_default_str();
   synth->add_flag("--no-truth-positions", s.noTruthPositions, "Skip truth/ (per-frame vertex positions)");
   synth->add_option("--seed", s.seed, "Random seed (noise, offsets, skin)")->capture_default_str();
+  synth->add_option("--statics", s.statics, "Static poses: default (7) | facs (30, facs_static_poses.h)")  // [FACS]
+      ->check(CLI::IsMember({"default", "facs"}))
+      ->capture_default_str();
   synth->add_option("--out", s.out, "Output capture folder")->required();
   synth->callback([] {
     Status st = runSynthCapture(s);
@@ -300,6 +312,7 @@ void addCaptureCommand(CLI::App& app) {
   });
   addCaptureSolveCommand(*capture);  // [SOLVE] `ira capture solve`
   addCaptureTransferCommand(*capture);  // [CAPGRAPH] `ira capture transfer`
+  addCaptureRelightCommand(*capture);  // [RELIT] `ira capture relight`
 }
 
 }  // namespace ira::cli

@@ -5,6 +5,7 @@
 // paper's Fig. 17 and, with ground truth, the error table; tracked/ holds the result in the
 // ground-truth layout for `ira capture transfer --tracked`. Resumable: per-pose results under
 // DIR/state/ are read back instead of solved.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -42,6 +43,8 @@ struct SolveOptions {
   std::optional<fs::path> data, ict;
   double graphSeconds = -1, flowSeconds = -1;
   std::string method = "gn";  // --method gn|trws (issue 12, Lazy DDMS-TRWS)
+  bool noRelit = false;            // --no-relit: static edges from the statics at rest
+  std::string background = "auto";  // --background auto|on|off (SolveParams::background)
 };
 
 nlohmann::json errorJson(const capture::TrackingError& e, double fps) {
@@ -69,6 +72,15 @@ Status runSolve(const SolveOptions& o) {
   IRA_TRY_ASSIGN(const face::FaceModel model, face::loadIctFaceKit(ictFolder, load));
   capture::SolveLoadOptions lo;
   lo.neutralOnly = o.neutralOnly;
+  lo.relitStatics = !o.noRelit;
+  capture::SolveParams::Background background = capture::SolveParams::Background::kAuto;
+  if (o.background == "on") {
+    background = capture::SolveParams::Background::kOn;
+  } else if (o.background == "off") {
+    background = capture::SolveParams::Background::kOff;
+  } else if (o.background != "auto") {
+    return Error::invalidInput("expected auto, on or off, got '" + o.background + "'").atField("--background");
+  }
   if (!o.views.empty()) {
     std::stringstream ss(o.views);
     for (std::string v; std::getline(ss, v, ',');) {
@@ -85,6 +97,9 @@ Status runSolve(const SolveOptions& o) {
   std::printf("solve: %d frames, %zu static poses, %zu static-dynamic edges, %zu views, %zu vertices (read in %.1f s)\n",
               input.graph.frameCount, input.capture.statics.size(), input.statics.size(), input.cameras.size(),
               input.mesh.size(), loadSeconds);
+  const bool relitUsed = std::any_of(input.statics.begin(), input.statics.end(),
+                                     [](const capture::SolveEdge& e) { return e.posedSource; });
+  std::printf("static edges: %s\n", relitUsed ? "relit, posed statics (static_relit/)" : "statics at rest");
 
   // --- method switch (issue 12, Lazy DDMS-TRWS) ---
   const auto method = capture::parseSolveMethod(o.method);
@@ -96,6 +111,7 @@ Status runSolve(const SolveOptions& o) {
   tp.solve.zeta = o.noWrap ? 0.0 : 1.0;
   tp.solve.outerIterations = o.outer;
   tp.solve.method = *method;
+  tp.solve.background = background;
   tp.tweenOuterIterations = o.tweenOuter;
   tp.keyframes = !o.noKeyframes;
   tp.stateDir = o.out / "state";
@@ -205,7 +221,8 @@ Status runSolve(const SolveOptions& o) {
   report["static_edges"] = input.statics.size();
   report["params"] = {{"lambda", tp.solve.lambda}, {"zeta", tp.solve.zeta}, {"gamma", tp.solve.gamma},
                       {"outer_iterations", tp.solve.outerIterations}, {"tween_outer_iterations", tp.tweenOuterIterations},
-                      {"neutral_only", o.neutralOnly}, {"keyframes", tp.keyframes}};
+                      {"neutral_only", o.neutralOnly}, {"keyframes", tp.keyframes},
+                      {"relit_statics", relitUsed}, {"background", o.background}};
   report["timings_s"] = {{"graph", o.graphSeconds}, {"flow", o.flowSeconds}, {"read", loadSeconds},
                          {"key", result.keySeconds}, {"tween", result.tweenSeconds}, {"write", writeSeconds}};
   nlohmann::json its = nlohmann::json::array();
@@ -291,6 +308,9 @@ void addCaptureSolveCommand(CLI::App& capture) {
   cmd->add_option("--graph-seconds", s.graphSeconds, "Graph stage time for the report (from ira capture graph)");
   cmd->add_option("--flow-seconds", s.flowSeconds, "Full-resolution flow time for the report");
   cmd->add_option("--method", s.method, "Minimiser: gn (Gauss-Newton + PCG) or trws (Lazy DDMS-TRWS)")->capture_default_str();
+  cmd->add_flag("--no-relit", s.noRelit, "Ignore the capture's static_relit/ (static edges from the statics at rest)");
+  cmd->add_option("--background", s.background,
+                  "Background segmentation of the flows: auto (uncontrolled captures), on, off")->capture_default_str();
   cmd->callback([] {
     Status st = runSolve(s);
     exitCode() = st ? 0 : reportError("capture solve", st.error());

@@ -9,8 +9,16 @@
 // vertices), truestatic / truetemporal /
 // trueall (oracle flows on the static edges / temporal edges / both), nowrap (zeta = 0), wrapeps0
 // (the shrink-wrap's eps I part off: point-to-plane only).
+// --render-relit first renders the capture's relit statics (relit_statics.h) posed by the truth's
+// head transforms, or with --relit-poses FILE by a solve's transforms.json (head_transforms.h),
+// or with --relit-perturb DEG,MM[,SEED] by the truth perturbed per key frame by a rotation of DEG
+// degrees about a random axis through the face centre and a translation of MM mm in a random
+// direction (std::mt19937 seeded by SEED, default 1): how rough may the relit head pose be.
+// --relit-stride N renders every N-th frame (default 5, the notes'), only for the --views given;
+// --no-relit solves with the statics at rest even when the capture has static_relit/.
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +27,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ira/capture/head_transforms.h"
 #include "ira/capture/part_mesh.h"
 #include "ira/capture/relit_statics.h"
 #include "ira/capture/solve_evaluation.h"
@@ -97,6 +106,36 @@ Status useTrueFlows(SolveInput& input, const face::FaceModel& model, const Groun
   return {};
 }
 
+// The truth's heads, each turned by `degrees` about a random axis through `centre` (head
+// coordinates, cm) and shifted by `mm` in a random direction (world).
+std::vector<Affine3f> perturbHeads(const std::vector<Affine3f>& heads, const Vec3f& centre, double degrees, double mm,
+                                   unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  auto direction = [&]() {
+    Vec3f d(normal(rng), normal(rng), normal(rng));
+    return Vec3f(d.normalized());
+  };
+  std::vector<Affine3f> out;
+  for (const Affine3f& h : heads) {
+    const Affine3f turn = Eigen::Translation3f(centre) *
+                          Affine3f(Eigen::AngleAxisf(float(degrees * M_PI / 180.0), direction())) *
+                          Eigen::Translation3f(-centre);
+    const Vec3f shift = float(mm / 10.0) * direction();
+    out.push_back(Eigen::Translation3f(shift) * h * turn);
+  }
+  return out;
+}
+
+// Rotation (deg) and mean world offset (mm) over `points` between two head transforms.
+std::pair<double, double> poseError(const Affine3f& a, const Affine3f& b, const std::vector<Vec3f>& points) {
+  const Mat3d dR = a.linear().cast<double>() * b.linear().cast<double>().transpose();
+  const double angle = std::acos(std::clamp((dR.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+  double sum = 0;
+  for (const Vec3f& p : points) sum += 10.0 * double((a * p - b * p).norm());
+  return {angle, sum / double(std::max<std::size_t>(1, points.size()))};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +144,12 @@ int main(int argc, char** argv) {
   std::string runs = "base,outer12,trueinit";
   std::vector<int> views;
   bool renderRelit = false;
+  fs::path relitPoses;
+  double perturbDeg = 0, perturbMm = 0;
+  unsigned perturbSeed = 1;
+  bool perturb = false;
+  int relitStride = 5;
+  bool noRelit = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -112,6 +157,17 @@ int main(int argc, char** argv) {
     else if (a == "--runs") runs = next();
     else if (a == "--out") out = next();
     else if (a == "--render-relit") renderRelit = true;
+    else if (a == "--relit-poses") relitPoses = next();
+    else if (a == "--relit-stride") relitStride = std::atoi(next().c_str());
+    else if (a == "--no-relit") noRelit = true;
+    else if (a == "--relit-perturb") {
+      const std::string v = next();
+      if (std::sscanf(v.c_str(), "%lf,%lf,%u", &perturbDeg, &perturbMm, &perturbSeed) < 2) {
+        std::fprintf(stderr, "--relit-perturb expects DEG,MM[,SEED], got '%s'\n", v.c_str());
+        return 2;
+      }
+      perturb = true;
+    }
     else if (a == "--views") {
       std::stringstream ss(next());
       for (std::string v; std::getline(ss, v, ',');) views.push_back(std::atoi(v.c_str()));
@@ -139,13 +195,47 @@ int main(int argc, char** argv) {
     cp.width = capture->views[0].camera.width;
     cp.height = capture->views[0].camera.height;
     cp.views = capture->viewCount();
+    RelitStaticsParams rp;
+    rp.frameStride = relitStride;
+    rp.views = views;
+    // Face centre (head coordinates): the centroid of the tracked mesh's evaluation vertices.
+    const SolveMesh mesh = makeSolveMesh(*model);
+    Vec3f centre = Vec3f::Zero();
+    std::vector<Vec3f> facePoints;
+    for (std::uint32_t i : mesh.evaluation) facePoints.push_back(mesh.artist[i].cast<float>());
+    for (const Vec3f& p : facePoints) centre += p;
+    centre /= float(std::max<std::size_t>(1, facePoints.size()));
+    if (!relitPoses.empty()) {
+      auto heads = readHeadTransforms(relitPoses);
+      if (!heads) return fail(heads.error());
+      rp.heads = std::move(*heads);
+      rp.headSource = fs::absolute(relitPoses).string();
+    } else if (perturb) {
+      rp.heads = perturbHeads(t->head, centre, perturbDeg, perturbMm, perturbSeed);
+      char label[96];
+      std::snprintf(label, sizeof(label), "truth perturbed by %g deg, %g mm, seed %u", perturbDeg, perturbMm, perturbSeed);
+      rp.headSource = label;
+    }
     const Timer timer;
-    auto relit = renderRelitStatics(nullptr, *model, *capture, *t, cp);
+    auto relit = renderRelitStatics(nullptr, *model, *capture, *t, cp, rp);
     if (!relit) return fail(relit.error());
-    std::printf("relit statics: %s (%.1f s)\n", relit->folder.string().c_str(), timer.seconds());
+    std::printf("relit statics: %s, heads from %s (%.1f s)\n", relit->folder.string().c_str(), relit->headSource.c_str(),
+                timer.seconds());
+    double sumDeg = 0, sumMm = 0, maxDeg = 0, maxMm = 0;
+    for (std::size_t i = 0; i < relit->frames.size(); ++i) {
+      const auto [deg, mm] = poseError(relit->heads[i], t->head[std::size_t(relit->frames[i])], facePoints);
+      sumDeg += deg;
+      sumMm += mm;
+      maxDeg = std::max(maxDeg, deg);
+      maxMm = std::max(maxMm, mm);
+    }
+    const double n = double(std::max<std::size_t>(1, relit->frames.size()));
+    std::printf("relit head poses against the truth (face region): rotation mean %.3f deg (max %.3f), "
+                "offset mean %.3f mm (max %.3f)\n", sumDeg / n, maxDeg, sumMm / n, maxMm);
   }
   SolveLoadOptions lo;
   lo.views = views;
+  lo.relitStatics = !noRelit;
   auto input0 = loadSolveInput(graphDir, *model, lo);
   if (!input0) return fail(input0.error());
   auto truth = loadGroundTruth(input0->capture.groundTruth);

@@ -2,8 +2,9 @@
 // 6 views at 320 x 180, CPU renderer, static poses neutral and jaw_open, graph with full-resolution
 // flows; the setup of solve_data_test.cpp, shorter): every frame and static pose in one solve
 // (no keyframes), 6 outer iterations, both minimisers selected by SolveParams::method. Prints the
-// energy per outer iteration, the vertex error (mean / p95 mm) and the time of both.
-// DISABLED_ by default: it takes ~6 min on 2 cores (TRW-S runs to its 400-sweep cap in every outer
+// energy per outer iteration, the vertex error (mean / p95 mm) and the time of both, and of TRW-S
+// with the force-preserving warm start across outer iterations (solve_trws.h).
+// DISABLED_ by default: it takes ~8 min on 2 cores (TRW-S runs to its 400-sweep cap in every outer
 // iteration), past the module's data-test budget. Run it with
 //   ira_capture_data_tests --gtest_filter='*SolveTrwsSpeech*' --gtest_also_run_disabled_tests
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "ira/capture/flow_graph.h"
 #include "ira/capture/solve_evaluation.h"
 #include "ira/capture/solve_tracking.h"
+#include "ira/capture/solve_trws.h"
 #include "ira/capture/static_poses.h"
 #include "ira/capture/synthetic_capture.h"
 #include "ira/core/timer.h"
@@ -77,6 +79,33 @@ TEST(SolveTrwsSpeech, DISABLED_LazyTrwsAgainstGaussNewton) {
   };
   const MethodRun gn = solve(SolveMethod::kGaussNewton);
   const MethodRun tr = solve(SolveMethod::kTrws);
+  // The same all-frames problem solved by minimizeEnergyTrws directly with the force-preserving
+  // warm start (TrwsParams::forceWarmStartSweeps), which trackPerformance does not expose.
+  MethodRun fwRun;
+  const MethodRun& fw = fwRun;
+  std::vector<TrwsIterationStats> fwDetail;
+  {
+    const int frames = input->graph.frameCount, S = int(input->capture.statics.size());
+    SolveGraph g;
+    for (int s = 0; s < S; ++s) g.poses.push_back({true, s});
+    for (int f = 0; f < frames; ++f) g.poses.push_back({false, f});
+    g.fixed.assign(g.poses.size(), false);
+    g.ground = 0;
+    for (const SolveEdge& e : input->statics) g.edges.push_back({e.p, S + e.q, std::make_shared<std::vector<SolveEdgeView>>(e.views)});
+    for (int f = 0; f + 1 < frames; ++f) {
+      g.edges.push_back({S + f, S + f + 1, std::make_shared<std::vector<SolveEdgeView>>(input->temporal[std::size_t(f)].views)});
+    }
+    TrwsParams warm;
+    warm.forceWarmStartSweeps = 10;
+    std::vector<PoseState> states(g.poses.size(), artistPose(*input));
+    const Timer timer;
+    fwRun.result.keyStats = minimizeEnergyTrws(*input, g, states, SolveParams{}, warm, true, &fwDetail);
+    fwRun.seconds = timer.seconds();
+    fwRun.result.statics.assign(states.begin(), states.begin() + S);
+    fwRun.result.frames.assign(states.begin() + S, states.end());
+    fwRun.frames = *frameErrors(*input, *truth, fw.result.frames);
+    fwRun.statics = *staticErrors(*input, *truth, fw.result.statics);
+  }
   std::vector<PoseState> rest(gn.result.frames.size(), artistPose(*input));
   const TrackingError restError = *frameErrors(*input, *truth, rest);
 
@@ -84,8 +113,8 @@ TEST(SolveTrwsSpeech, DISABLED_LazyTrwsAgainstGaussNewton) {
               input->mesh.size());
   std::printf("| method | E per outer iteration (at its start) | final E | frames mean / p95 mm | statics mean mm | "
               "CG its / TRW-S sweeps | time s |\n|---|---|---:|---:|---:|---|---:|\n");
-  for (const MethodRun* r : {&gn, &tr}) {
-    std::printf("| %s |", r == &gn ? "gauss-newton" : "trws");
+  for (const MethodRun* r : {&gn, &tr, &fw}) {
+    std::printf("| %s |", r == &gn ? "gauss-newton" : r == &tr ? "trws" : "trws, force warm start");
     for (const auto& it : r->result.keyStats.iterations) std::printf(" %.1f", it.energy.total());
     std::printf(" | %.1f | %.3f / %.3f | %.3f |", r->result.keyStats.finalEnergy.total(), r->frames.meanMm,
                 r->frames.p95Mm, r->statics.meanMm);
@@ -93,6 +122,11 @@ TEST(SolveTrwsSpeech, DISABLED_LazyTrwsAgainstGaussNewton) {
     std::printf(" | %.1f |\n", r->seconds);
   }
   std::printf("| rest pose | | | %.3f / %.3f | | | |\n", restError.meanMm, restError.p95Mm);
+  for (std::size_t k = 0; k < fwDetail.size(); ++k) {
+    std::printf("force warm start, outer %zu: %d sweeps, %.1f %% converged%s, %d dropped messages\n", k + 1,
+                fwDetail[k].sweeps, 100 * fwDetail[k].convergedFraction, fwDetail[k].capped ? " (cap)" : "",
+                fwDetail[k].failedMessages);
+  }
 
   // Both start from the same estimate and both track the face far better than the rest pose.
   EXPECT_DOUBLE_EQ(tr.result.keyStats.iterations.front().energy.total(),
@@ -100,7 +134,11 @@ TEST(SolveTrwsSpeech, DISABLED_LazyTrwsAgainstGaussNewton) {
   EXPECT_LT(tr.result.keyStats.finalEnergy.total(), 0.5 * tr.result.keyStats.iterations.front().energy.total());
   EXPECT_LT(tr.frames.meanMm, 0.6 * restError.meanMm);
   EXPECT_LT(gn.frames.meanMm, 0.6 * restError.meanMm);
+  EXPECT_LT(fw.result.keyStats.finalEnergy.total(), 0.5 * fw.result.keyStats.iterations.front().energy.total());
+  EXPECT_LT(fw.frames.meanMm, 0.6 * restError.meanMm);
+  for (const TrwsIterationStats& d : fwDetail) EXPECT_EQ(d.failedMessages, 0);
 }
 
 }  // namespace
 }  // namespace ira::capture
+

@@ -220,6 +220,84 @@ TEST(GaussianTrws, MootBeliefsStayMootWithoutDefinedTerms) {
   EXPECT_NEAR((trws.mean(0) - Vec3d(0, 0, 1)).norm(), 0.0, 1e-8);
 }
 
+// A change of variables x_old = T x_new + c of every node (the rigid update's re-expression), with
+// the model re-expressed the same way, leaves the converged messages at the fixed point: the
+// next sweep moves no mean beyond round-off, and the means are the new direct solution.
+TEST(GaussianTrws, ChangeOfVariablesKeepsTheFixedPoint) {
+  const int w = 8, h = 6, n = w * h;
+  const GaussianPairwiseModel model = randomModel(n, gridEdges(w, h), 21, 5);
+  GaussianTrws trws([&] {
+    std::vector<std::array<int, 2>> e;
+    for (const auto& E : model.edges) e.push_back({E.s, E.t});
+    return e;
+  }(), identityRank(n));
+  trws.setModel(model);
+  ASSERT_LE(runToConvergence(trws, 1e-12, 5000), 5000);
+  const Mat3d T = Eigen::AngleAxisd(0.3, Vec3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Vec3d c(0.5, -1.0, 2.0);
+  GaussianPairwiseModel moved = model;
+  for (int s = 0; s < n; ++s) {
+    moved.P[std::size_t(s)] = T.transpose() * model.P[std::size_t(s)] * T;
+    moved.h[std::size_t(s)] = T.transpose() * (model.h[std::size_t(s)] - model.P[std::size_t(s)] * c);
+    trws.changeVariables(s, T, c);
+  }
+  for (auto& E : moved.edges) {
+    E.M = T.transpose() * E.M * T;
+    E.m = T.transpose() * E.m;
+  }
+  const std::vector<Vec3d> before = means(trws);
+  trws.setModel(moved);
+  trws.sweep();
+  trws.reverse();
+  EXPECT_LT(maxError(trws, before), 1e-9);
+  EXPECT_LT(maxError(trws, solveGaussianDirect(moved)), 1e-9);
+  EXPECT_EQ(trws.failedMessages(), 0);
+}
+// The force-preserving warm start (rememberMessageForces / restoreMessageForces): after the model
+// of a converged run changes a little, restarting the messages from zero and restoring the old
+// forces after a few sweeps is closer to the new minimum than the plain restart after the same
+// number of sweeps, and it converges to the same (exact) minimum.
+TEST(GaussianTrws, ForceWarmStartConvergesFasterToTheSameMinimum) {
+  const int w = 12, h = 10, n = w * h;
+  const auto edges = gridEdges(w, h);
+  const GaussianPairwiseModel model = randomModel(n, edges, 5, 7);
+  GaussianPairwiseModel changed = model;
+  std::mt19937 rng(9);
+  for (Vec3d& v : changed.h) v += randomVec(rng, 0.05);
+  for (auto& E : changed.edges) {
+    E.M *= 1.1;
+    E.m += randomVec(rng, 0.02);
+  }
+  const std::vector<Vec3d> exact = solveGaussianDirect(changed);
+  auto converged = [&] {
+    auto t = std::make_unique<GaussianTrws>(edges, identityRank(n));
+    t->setModel(model);
+    EXPECT_LE(runToConvergence(*t, 1e-12, 5000), 5000);
+    return t;
+  };
+  constexpr int kRestore = 6, kSweeps = 40;
+  auto cold = converged();
+  cold->resetMessages();
+  cold->setModel(changed);
+  auto warm = converged();
+  warm->rememberMessageForces();
+  warm->resetMessages();
+  warm->setModel(changed);
+  for (int k = 1; k <= kSweeps; ++k) {
+    for (GaussianTrws* t : {cold.get(), warm.get()}) {
+      t->sweep();
+      t->reverse();
+    }
+    if (k == kRestore) {
+      EXPECT_EQ(warm->restoreMessageForces(), 2 * int(edges.size()));
+    }
+  }
+  const double coldError = maxError(*cold, exact), warmError = maxError(*warm, exact);
+  std::printf("after %d sweeps: plain restart %.3g, force warm start %.3g (max error)\n", kSweeps, coldError, warmError);
+  EXPECT_LT(warmError, 0.5 * coldError);
+  EXPECT_LE(runToConvergence(*warm, 1e-12, 5000), 5000);
+  EXPECT_LT(maxError(*warm, exact), 1e-8);
+}
 
 // ---- The capture energy (1) on the plane-patch capture ----
 
@@ -325,6 +403,34 @@ TEST(SolveTrws, LazyTrwsReachesTheEnergyAndErrorOfGaussNewton) {
   EXPECT_LE(tt.stats.finalEnergy.total(), gn.stats.finalEnergy.total() * 1.05 + 1e-12 * start);
   EXPECT_LE(tt.meanMm, gn.meanMm + 1e-3);
   EXPECT_LE(tt.p95Mm, gn.p95Mm + 1e-3);
+}
+
+// The force-preserving warm start across outer iterations (TrwsParams::forceWarmStartSweeps)
+// changes only the start of each inner loop: on the plane capture it reaches Gauss-Newton's energy
+// and error as the default does, with the paper's stopping rule and run to a tight fixed point.
+TEST(SolveTrws, ForceWarmStartReachesTheEnergyAndErrorOfGaussNewton) {
+  const auto pc = loopyPlane();
+  const SolveParams params;
+  const RunResult gn = runMethod(*pc, 0, params);
+  const double start = gn.stats.iterations.front().energy.total();
+  {
+    TrwsParams tp;
+    tp.forceWarmStartSweeps = 4;
+    const RunResult tr = runMethod(*pc, 1, params, tp);
+    TrwsParams tight = tp;
+    tight.convergedFraction = 1.0;
+    tight.convergedMoveCm = 1e-8;
+    tight.maxSweeps = 3000;
+    const RunResult tt = runMethod(*pc, 1, params, tight);
+    printTable("force warm start",
+               {{"gauss-newton", &gn}, {"paper's stop rule", &tr}, {"tight stop", &tt}});
+    EXPECT_LT(tr.stats.finalEnergy.total(), gn.stats.finalEnergy.total() + 1e-5 * start);
+    EXPECT_LE(tr.meanMm, gn.meanMm + 0.01);
+    EXPECT_LE(tt.stats.finalEnergy.total(), gn.stats.finalEnergy.total() * 1.05 + 1e-12 * start);
+    EXPECT_LE(tt.meanMm, gn.meanMm + 1e-3);
+    for (std::size_t k = 1; k < tr.detail.size(); ++k) EXPECT_GT(tr.detail[k].restoredMessages, 0);
+    for (const auto& d : tt.detail) EXPECT_EQ(d.failedMessages, 0);
+  }
 }
 
 }  // namespace

@@ -198,7 +198,8 @@ Expected<FlowGraph> buildFlowGraph(const Capture& capture, const GraphBuildParam
         return;
       }
       const Group& group = groups[g];
-      const std::string& poseName = capture.statics[std::size_t(group.pose)].name;
+      // Cache names carry relit.json's hash: a re-render (other heads, stride) gets fresh flows.
+      const std::string poseName = capture.statics[std::size_t(group.pose)].name + "_" + relit.contentHash;
       auto full = image::loadImage(relit.image(group.pose, view, group.key));
       if (!full) return fail(full.error());
       const image::Image a = image::resize(*full, w, h);

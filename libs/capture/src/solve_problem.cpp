@@ -70,22 +70,41 @@ ScanView rasterScan(const mesh::Mesh& mesh, const std::vector<Vec3f>& positions,
 
 // Section 6: the static edges' flows from the relit, posed static of each frame's key frame (see
 // SolveLoadOptions::relitStatics). Every used view needs relit images (an edge has one source pose
-// for all its views).
+// for all its views). The source pose is the head transform relit.json (version 2) records for
+// the key frame; a version-1 relit.json (no transforms) means the truth's head of the key frame.
 Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoadOptions& options) {
-  if (!options.relitStatics || in.statics.empty() || in.capture.groundTruth.empty()) return {};
+  if (!options.relitStatics || in.statics.empty()) return {};
   const fs::path relitJson = in.capture.folder / "static_relit" / "relit.json";
   std::error_code ec;
   if (!fs::exists(relitJson, ec)) return {};
   IRA_TRY_ASSIGN(const RelitStatics relit, loadRelitStatics(relitJson));
-  IRA_TRY_ASSIGN(const GroundTruth truth, loadGroundTruth(in.capture.groundTruth));
-  const fs::path cache = options.relitCacheDir.empty() ? graphDir / "flows" / "relit" : options.relitCacheDir;
+  std::vector<Affine3f> truthHeads;
+  if (relit.heads.empty()) {
+    if (in.capture.groundTruth.empty()) {
+      return Error::invalidInput("relit.json version 1 records no head transforms (drawn with the truth's heads) and "
+                                 "the capture has no ground truth: re-render with `ira capture relight`").inFile(relitJson);
+    }
+    IRA_TRY_ASSIGN(const GroundTruth truth, loadGroundTruth(in.capture.groundTruth));
+    truthHeads = truth.head;
+  }
+  // The cache is keyed by the relit.json text: a re-render with other heads, views or stride gets
+  // a fresh folder instead of reusing flows from the old images.
+  const fs::path cacheRoot = options.relitCacheDir.empty() ? graphDir / "flows" / "relit" : options.relitCacheDir;
+  const fs::path cache = cacheRoot / relit.contentHash;
   const EdgeFlowParams flowParams;
   for (SolveEdge& edge : in.statics) {
     const int key = relit.keyFrame(edge.q);
-    if (key < 0 || key >= int(truth.head.size())) return Error::invalidInput("relit key frame outside the truth").inFile(relitJson);
+    Affine3f head;
+    if (const Affine3f* h = relit.keyHead(edge.q)) {
+      head = *h;
+    } else if (relit.heads.empty() && key >= 0 && key < int(truthHeads.size())) {
+      head = truthHeads[std::size_t(key)];
+    } else {
+      return Error::invalidInput("relit statics have no head transform for key frame " + std::to_string(key)).inFile(relitJson);
+    }
     edge.posedSource = true;
-    edge.sourceR = truth.head[std::size_t(key)].linear().cast<double>();
-    edge.sourceT = truth.head[std::size_t(key)].translation().cast<double>();
+    edge.sourceR = head.linear().cast<double>();
+    edge.sourceT = head.translation().cast<double>();
   }
   std::vector<Status> status(in.viewIndices.size());
   parallelFor(0, in.viewIndices.size(), [&](std::size_t k) {

@@ -66,22 +66,27 @@ class LazySolver {
   int nodes() const { return int(free_.size() * nv_); }
   GaussianTrws& engine() { return *engine_; }
 
-  // Outer iteration start: every term undefined, messages dropped (Algorithm 1, "reset the model").
-  void resetModel() {
+  // Outer iteration start: every term undefined (Algorithm 1, "reset the model"); the messages are
+  // dropped only when `dropMessages` (otherwise they are the warm start of the inner loop).
+  void resetModel(bool dropMessages) {
     dir_.assign(g_.edges.size(), {});
     defined_.assign(g_.edges.size(), {false, false});
     sumM_.assign(g_.edges.size(), {});
     wrap_.assign(g_.poses.size(), {});
     wrapDefined_.assign(g_.poses.size(), false);
     shapeDefined_.assign(g_.poses.size(), false);
-    engine_->resetMessages();
-    for (std::size_t e = 0; e < engine_edgeCount(); ++e) engine_->setEdge(int(e), Mat3d::Zero(), Vec3d::Zero());
+    // Kept messages: every term of a pose is rebuilt at its first visit (all poses are known after
+    // the first outer iteration), so the engine keeps the old terms until then.
+    if (dropMessages) {
+      engine_->resetMessages();
+      for (std::size_t e = 0; e < engine_edgeCount(); ++e) engine_->setEdge(int(e), Mat3d::Zero(), Vec3d::Zero());
+    }
     for (std::size_t k = 0; k < free_.size(); ++k) setUnary(free_[k]);
   }
 
   // The eager model: buildModel around the current states, every term at once.
-  void setFullModel(const QuadraticModel& model) {
-    engine_->resetMessages();
+  void setFullModel(const QuadraticModel& model, bool dropMessages) {
+    if (dropMessages) engine_->resetMessages();
     for (std::size_t k = 0; k < free_.size(); ++k) {
       const int s = free_[k];
       const auto& pt = model.poses[std::size_t(s)];
@@ -205,13 +210,14 @@ class LazySolver {
       Mat3d R;
       Vec3d t;
       fitRigid(in_.mesh.artist, y, w, R, t);
-      const Mat3d Q = R.transpose() * S.R;
+      // x_old = T x_new + c keeps every world position.
+      const Mat3d T = S.R.transpose() * R;
+      const Vec3d c = S.R.transpose() * (t - S.t);
       S.R = R;
       S.t = t;
       for (std::size_t i = 0; i < nv_; ++i) {
         S.x[i] = R.transpose() * (y[i] - t);
-        const int n = node(int(k), i);
-        engine_->setBelief(n, S.x[i], Q * engine_->precision(n) * Q.transpose(), engine_->moot(n));
+        engine_->changeVariables(node(int(k), i), T, c);
       }
     });
     std::fill(vis_.begin(), vis_.end(), std::nullopt);
@@ -337,13 +343,15 @@ SolveStats minimizeEnergyTrws(const SolveInput& input, const SolveGraph& graph, 
     it.energy = energyAt(input, graph, states, params);
     const int failedBefore = solver.engine().failedMessages();
     if (trws.lazy) {
-      solver.resetModel();
+      solver.resetModel(!trws.keepMessages);
     } else {
-      solver.setFullModel(buildModel(input, graph, states, params));
+      solver.setFullModel(buildModel(input, graph, states, params), !trws.keepMessages);
     }
     double modelSeconds = timer.seconds();
     std::vector<Vec3d> prev(static_cast<std::size_t>(nodes));
     for (int n = 0; n < nodes; ++n) prev[std::size_t(n)] = solver.engine().mean(n);
+    std::vector<double> move(static_cast<std::size_t>(nodes));
+    const bool restoreForces = outer > 0 && trws.forceWarmStartSweeps > 0 && !trws.keepMessages;
     for (int sweep = 1; sweep <= trws.maxSweeps; ++sweep) {
       const auto& slots = solver.freeSlots();
       const bool rev = solver.engine().reversed();
@@ -353,15 +361,23 @@ SolveStats minimizeEnergyTrws(const SolveInput& input, const SolveGraph& graph, 
         solver.processPose(p);
       }
       solver.engine().reverse();
+      if (restoreForces && sweep == trws.forceWarmStartSweeps) ti.restoredMessages = solver.engine().restoreMessageForces();
       int converged = 0;
       for (int n = 0; n < nodes; ++n) {
         const Vec3d& x = solver.engine().mean(n);
-        if ((x - prev[std::size_t(n)]).norm() < trws.convergedMoveCm) ++converged;
+        move[std::size_t(n)] = (x - prev[std::size_t(n)]).norm();
+        if (move[std::size_t(n)] < trws.convergedMoveCm) ++converged;
         prev[std::size_t(n)] = x;
       }
       ti.sweeps = sweep;
       ti.convergedFraction = double(converged) / double(std::max(1, nodes));
-      if (sweep >= trws.minSweeps && ti.convergedFraction >= trws.convergedFraction) break;
+      ti.sweepConverged.push_back(ti.convergedFraction);
+      std::nth_element(move.begin(), move.begin() + std::ptrdiff_t(move.size() / 2), move.end());
+      ti.sweepMedianMoveCm.push_back(move.empty() ? 0.0 : move[move.size() / 2]);
+      if (sweep >= trws.minSweeps && (!restoreForces || sweep > trws.forceWarmStartSweeps) &&
+          ti.convergedFraction >= trws.convergedFraction) {
+        break;
+      }
     }
     ti.capped = ti.convergedFraction < trws.convergedFraction;
     ti.failedMessages = solver.engine().failedMessages() - failedBefore;
@@ -369,6 +385,7 @@ SolveStats minimizeEnergyTrws(const SolveInput& input, const SolveGraph& graph, 
     it.cgResidual = 1.0 - ti.convergedFraction;
     it.modelSeconds = modelSeconds;
     it.cgSeconds = timer.seconds() - modelSeconds;
+    if (trws.forceWarmStartSweeps > 0 && !trws.keepMessages) solver.engine().rememberMessageForces();
     if (params.updateRigid) solver.updateRigid();
     it.seconds = timer.seconds();
     stats.iterations.push_back(it);

@@ -100,10 +100,35 @@ void GaussianTrws::setUnary(int s, const Mat3d& P, const Vec3d& h) {
 }
 
 void GaussianTrws::setEdge(int e, const Mat3d& M, const Vec3d& m) {
-  M_[std::size_t(e)] = M;
-  m_[std::size_t(e)] = m;
-  edgeDefined_[std::size_t(e)] = !isZero(M, m);
-  marked_[std::size_t(e)] = true;
+  const std::size_t k = std::size_t(e);
+  M_[k] = M;
+  m_[k] = m;
+  edgeDefined_[k] = !isZero(M, m);
+  marked_[k] = true;
+  if (toT_[k].hasCavity) fromCavity(k, true, toT_[k]);
+  if (toS_[k].hasCavity) fromCavity(k, false, toS_[k]);
+}
+
+// A = M - M K M, a = mm + M K (hh - mm), K = (J + M)^-1 (see send).
+void GaussianTrws::fromCavity(std::size_t e, bool senderIsS, Message& out) {
+  out.A = Mat3d::Zero();
+  out.a = Vec3d::Zero();
+  out.moot = true;
+  if (!edgeDefined_[e]) return;
+  const Mat3d& M = M_[e];
+  const Vec3d mm = senderIsS ? m_[e] : Vec3d(-m_[e]);
+  const Mat3d JM = out.J + M;
+  const Eigen::LLT<Mat3d> llt(0.5 * (JM + JM.transpose()));
+  if (llt.info() != Eigen::Success) {
+    ++failed_;
+    out.hasCavity = false;
+    return;
+  }
+  const Mat3d MK = M * llt.solve(Mat3d::Identity());
+  const Mat3d A = M - MK * M;
+  out.A = 0.5 * (A + A.transpose());
+  out.a = mm + MK * (out.hh - mm);
+  out.moot = false;
 }
 
 void GaussianTrws::setModel(const GaussianPairwiseModel& model) {
@@ -116,9 +141,61 @@ void GaussianTrws::setModel(const GaussianPairwiseModel& model) {
 }
 
 void GaussianTrws::resetMessages() {
-  std::fill(toT_.begin(), toT_.end(), Message{});
-  std::fill(toS_.begin(), toS_.end(), Message{});
+  for (auto* v : {&toT_, &toS_}) {
+    for (Message& msg : *v) {
+      Message fresh;
+      fresh.force = msg.force;
+      fresh.hasForce = msg.hasForce;
+      msg = fresh;
+    }
+  }
   std::fill(marked_.begin(), marked_.end(), true);
+}
+
+void GaussianTrws::rememberMessageForces() {
+  anchor_ = mean_;
+  for (std::size_t s = 0; s < size(); ++s) {
+    for (const Incidence& inc : adj_[s]) {
+      Message& msg = incoming(inc);
+      msg.hasForce = !msg.moot;
+      if (msg.hasForce) msg.force = msg.A * anchor_[s] - msg.a;
+    }
+  }
+}
+
+int GaussianTrws::restoreMessageForces() {
+  int restored = 0;
+  for (std::size_t s = 0; s < size() && anchor_.size() == size(); ++s) {
+    for (const Incidence& inc : adj_[s]) {
+      Message& msg = incoming(inc);
+      if (msg.hasForce && !msg.moot) {
+        msg.a = msg.A * anchor_[s] - msg.force;
+        ++restored;
+      }
+      msg.hasForce = false;
+    }
+  }
+  return restored;
+}
+
+void GaussianTrws::changeVariables(int s, const Mat3d& T, const Vec3d& c) {
+  for (const Incidence& inc : adj_[std::size_t(s)]) {
+    Message& msg = incoming(inc);
+    if (!msg.moot) {
+      msg.a = T.transpose() * (msg.a - msg.A * c);
+      msg.A = T.transpose() * msg.A * T;
+    }
+    if (msg.hasForce) msg.force = T.transpose() * msg.force;
+    Message& out = inc.isS ? toT_[std::size_t(inc.edge)] : toS_[std::size_t(inc.edge)];
+    if (out.hasCavity) {
+      out.hh = T.transpose() * (out.hh - out.J * c);
+      out.J = T.transpose() * out.J * T;
+    }
+  }
+  if (anchor_.size() == size()) anchor_[std::size_t(s)] = T.transpose() * (anchor_[std::size_t(s)] - c);
+  Mat3d& L = lambda_[std::size_t(s)];
+  L = T.transpose() * L * T;
+  mean_[std::size_t(s)] = T.transpose() * (mean_[std::size_t(s)] - c);
 }
 
 void GaussianTrws::setBelief(int s, const Vec3d& mean, const Mat3d& precision, bool moot) {
@@ -148,7 +225,12 @@ void GaussianTrws::send(int from, const Incidence& toward, const Mat3d& L, const
   Message& out = toward.isS ? toT_[e] : toS_[e];
   const Message& back = toward.isS ? toS_[e] : toT_[e];
   marked_[e] = false;
-  out = Message{};
+  {
+    Message fresh;
+    fresh.force = out.force;
+    fresh.hasForce = out.hasForce;
+    out = fresh;
+  }
   if (!edgeDefined_[e]) return;
   // Moot sender: nothing but the receiver's own message reaches it.
   bool senderMoot = unaryZero_[std::size_t(from)];
@@ -164,25 +246,16 @@ void GaussianTrws::send(int from, const Incidence& toward, const Mat3d& L, const
   }
   if (senderMoot) return;
   const double g = gamma_[std::size_t(from)];
-  const Mat3d& M = M_[e];
-  const Vec3d mm = toward.isS ? m_[e] : Vec3d(-m_[e]);
   Mat3d J = g * L;
   Vec3d hh = g * eta;
   if (!back.moot) {
     J -= back.A;
     hh -= back.a;
   }
-  const Eigen::LLT<Mat3d> llt(0.5 * ((J + M) + (J + M).transpose()));
-  if (llt.info() != Eigen::Success) {
-    ++failed_;
-    return;
-  }
-  const Mat3d K = llt.solve(Mat3d::Identity());
-  const Mat3d MK = M * K;
-  const Mat3d A = M - MK * M;
-  out.A = 0.5 * (A + A.transpose());
-  out.a = mm + MK * (hh - mm);
-  out.moot = false;
+  out.J = J;
+  out.hh = hh;
+  out.hasCavity = true;
+  fromCavity(e, toward.isS, out);
 }
 
 void GaussianTrws::process(int s) {

@@ -105,10 +105,13 @@ struct SolveLoadOptions {
   // relit_statics.h), the static edges' flows are computed from the relit static of the frame's
   // key frame (DIS variational, full resolution, NCC confidence, synchronised as edge_flows.h) in
   // every used view (an error if one has no relit images), and the edge records the head pose the
-  // static was drawn with (for a synthetic capture the truth's head of the key frame, as
-  // renderRelitStatics draws it). Flows are cached (a file present is read, not recomputed).
+  // static was drawn with: the key frame's transform in relit.json (version 2: the truth's or a
+  // solve's estimate, whatever renderRelitStatics drew with), for a version-1 relit.json the
+  // truth's head of the key frame. Flows are cached under <relitCacheDir>/<16 hex digits of a
+  // hash of relit.json>/<cam>/ (a file present is read, not recomputed; a re-render changes the
+  // hash, so flows of other relit images are never reused).
   bool relitStatics = true;
-  std::filesystem::path relitCacheDir;  // flows cache; empty = <graphDir>/flows/relit
+  std::filesystem::path relitCacheDir;  // flows cache root; empty = <graphDir>/flows/relit
 };
 
 // Reads <graphDir>/graph.json, the capture it names, the full-resolution flows under

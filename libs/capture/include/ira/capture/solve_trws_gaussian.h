@@ -57,7 +57,11 @@ class GaussianTrws {
 
   std::size_t size() const { return rank_.size(); }
   void setUnary(int s, const Mat3d& P, const Vec3d& h);
-  void setEdge(int e, const Mat3d& M, const Vec3d& m);  // marks e (see above)
+  // Sets edge e's term and marks e (see above). Messages over e that were computed before (a warm
+  // start) are re-expressed for the new term from their sender's cavity, i.e. the sender's
+  // information without e (gamma_s belief_s - m_{t->s}); one whose cavity no longer gives a
+  // positive definite J + M is dropped (moot).
+  void setEdge(int e, const Mat3d& M, const Vec3d& m);
   // All terms of a GaussianPairwiseModel with the same edge list.
   void setModel(const GaussianPairwiseModel& model);
 
@@ -69,6 +73,19 @@ class GaussianTrws {
   void reverse() { reversed_ = !reversed_; }
   bool reversed() const { return reversed_; }
   void resetMessages();  // all messages moot (the model changed); beliefs are kept
+  // Force-preserving warm start: rememberMessageForces stores every node's mean x_bar and the
+  // force of every message into it there, g = A x_bar - a (half the message's gradient); both
+  // survive resetMessages and changeVariables. restoreMessageForces gives every defined message
+  // the remembered force at x_bar with its current precision A: a = A x_bar - g, and forgets the
+  // forces. Returns the number of messages restored.
+  void rememberMessageForces();
+  int restoreMessageForces();
+  // Re-expresses node s in new coordinates x_new with x_old = T x_new + c (T a rotation): every
+  // message into s, the cavities of the messages out of s and the stored belief
+  // (A' = T^T A T, a' = T^T (a - A c); mean' = T^T (mean - c)),
+  // so a warm start survives a change of head frame (solve_trws.h, rigid update). Touches only
+  // what belongs to s: safe to call for different nodes in parallel.
+  void changeVariables(int s, const Mat3d& T, const Vec3d& c);
 
   const Vec3d& mean(int s) const { return mean_[std::size_t(s)]; }
   const Mat3d& precision(int s) const { return lambda_[std::size_t(s)]; }
@@ -83,6 +100,12 @@ class GaussianTrws {
     Mat3d A = Mat3d::Zero();
     Vec3d a = Vec3d::Zero();
     bool moot = true;
+    // The sender's cavity the message was computed from (J, hh below; in the sender's variable).
+    Mat3d J = Mat3d::Zero();
+    Vec3d hh = Vec3d::Zero();
+    bool hasCavity = false;
+    Vec3d force = Vec3d::Zero();  // remembered force (rememberMessageForces)
+    bool hasForce = false;
   };
   struct Incidence {
     int edge, other;
@@ -92,6 +115,8 @@ class GaussianTrws {
   Message& incoming(const Incidence& inc) { return inc.isS ? toS_[std::size_t(inc.edge)] : toT_[std::size_t(inc.edge)]; }
   void belief(int s, Mat3d& L, Vec3d& eta, bool& moot) const;
   void send(int from, const Incidence& toward, const Mat3d& L, const Vec3d& eta);
+  // out = the message over edge e from the stored cavity with the edge's current term.
+  void fromCavity(std::size_t e, bool senderIsS, Message& out);
 
   std::vector<std::array<int, 2>> edges_;
   std::vector<int> rank_;
@@ -105,6 +130,7 @@ class GaussianTrws {
   std::vector<Mat3d> lambda_;
   std::vector<Vec3d> mean_;
   std::vector<bool> moot_;
+  std::vector<Vec3d> anchor_;  // rememberMessageForces: the means the forces were taken at
   bool reversed_ = false;
   int failed_ = 0;
 };

@@ -1,7 +1,8 @@
 #pragma once
-// The static expression poses of a synthetic capture, as ICT-FaceKit expression weights: a small
-// FACS-inspired set like the paper's ~30 scans (notes lines 513-514: "around 30 poses largely
-// inspired by FACS ... combining action units from the upper and lower half of the face").
+// The static expression poses of a synthetic capture, as ICT-FaceKit expression weights: a
+// 7-pose FACS-inspired subset of the paper's ~30 scans (notes lines 513-514: "around 30 poses
+// largely inspired by FACS ... combining action units from the upper and lower half of the
+// face"); the paper-sized 30-pose set is facs_static_poses.h.
 #include <vector>
 
 #include "ira/capture/capture_folder.h"

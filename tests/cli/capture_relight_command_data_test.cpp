@@ -1,0 +1,132 @@
+// `ira capture relight` (apps/ira/cmd_capture_relight.cpp) on a tiny synthetic capture: with the
+// truth's heads relit.json (version 2) records exactly the truth's head of every key frame; with a
+// transforms.json of identity heads the relit neutral reproduces the capture's own static scan at
+// rest (same scene, same renderer), while the truth-posed one does not; the scene check warns for
+// another lighting; a bad transforms.json and a non-synthetic capture are errors that name the
+// field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "ira/core/atomic_file.h"
+#include "ira/image/image_io.h"
+#include "run_ira.h"
+#include "test_data.h"
+
+namespace ira {
+namespace {
+namespace fs = std::filesystem;
+
+double meanAbsDifference(const image::Image& a, const image::Image& b) {
+  EXPECT_EQ(a.width(), b.width());
+  EXPECT_EQ(a.height(), b.height());
+  double sum = 0;
+  int n = 0;
+  for (int y = 0; y < std::min(a.height(), b.height()); ++y) {
+    for (int x = 0; x < std::min(a.width(), b.width()); ++x) {
+      for (int c = 0; c < 3; ++c) {
+        sum += std::abs(double(a.at(x, y, c)) - double(b.at(x, y, c)));
+        ++n;
+      }
+    }
+  }
+  return sum / std::max(1, n);
+}
+
+nlohmann::json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+TEST(CaptureRelightCommand, PosesFromTruthOrTransformsAndErrors) {
+  const fs::path dir = test::scratchDir() / "capture_relight_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string q = "'" + dir.string() + "/";
+  const std::string csv = test::dataPath("performances/speech_8s.csv").string();
+  test::CommandResult synth = test::runIra("synth capture --performance '" + csv +
+                                           "' --views 2 --size 96x54 --frames 100:107 --renderer cpu --png "
+                                           "--skin-map-size 64 --out " + q + "cap'");
+  ASSERT_EQ(synth.exitCode, 0) << synth.output;
+
+  // Truth heads: relit.json v2 with the truth's head of key frames 0 and 5.
+  test::CommandResult truthRun = test::runIra("capture relight " + q + "cap' --skin-map-size 64 --views 1");
+  ASSERT_EQ(truthRun.exitCode, 0) << truthRun.output;
+  EXPECT_NE(truthRun.output.find("relit statics"), std::string::npos) << truthRun.output;  // progress
+  EXPECT_NE(truthRun.output.find("scene check"), std::string::npos) << truthRun.output;
+  EXPECT_EQ(truthRun.output.find("probably not"), std::string::npos) << truthRun.output;  // the capture's scene
+  const nlohmann::json relit = readJson(dir / "cap" / "static_relit" / "relit.json");
+  const nlohmann::json truth = readJson(dir / "cap" / "truth" / "truth.json");
+  EXPECT_EQ(relit["version"], 2);
+  EXPECT_EQ(relit["head_source"], "truth");
+  ASSERT_EQ(relit["frames"], nlohmann::json::array({0, 5}));
+  ASSERT_EQ(relit["head_transforms"].size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const int frame = relit["frames"][std::size_t(i)];
+    for (std::size_t k = 0; k < 12; ++k) {
+      EXPECT_NEAR(double(relit["head_transforms"][std::size_t(i)][k]), double(truth["head_transforms"][std::size_t(frame)][k]),
+                  1e-6)
+          << "key frame " << frame << " element " << k;
+    }
+  }
+  EXPECT_EQ(relit["rendered_views"], nlohmann::json::array({1}));
+  auto truthPosed = image::loadImage(dir / "cap" / "static_relit" / "neutral" / "cam1_00005.png");
+  ASSERT_TRUE(truthPosed) << truthPosed.error().message();
+  auto atRest = image::loadImage(dir / "cap" / "static" / "neutral" / "cam1.png");
+  ASSERT_TRUE(atRest) << atRest.error().message();
+
+  // Identity heads from a transforms.json (the solve's format): the relit neutral is the static at rest.
+  std::ostringstream identity;
+  identity << "[";
+  for (int f = 0; f < 7; ++f) {
+    identity << (f ? ", " : "") << R"({"frame": )" << f << R"(, "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "t": [0, 0, 0]})";
+  }
+  identity << "]";
+  ASSERT_TRUE(writeTextAtomic(dir / "identity.json", identity.str()));
+  test::CommandResult idRun =
+      test::runIra("capture relight " + q + "cap' --skin-map-size 64 --views 1 --poses " + q + "identity.json'");
+  ASSERT_EQ(idRun.exitCode, 0) << idRun.output;
+  EXPECT_NE(idRun.output.find("head poses against the truth"), std::string::npos) << idRun.output;
+  const nlohmann::json relitId = readJson(dir / "cap" / "static_relit" / "relit.json");
+  EXPECT_NE(std::string(relitId["head_source"]).find("identity.json"), std::string::npos);
+  auto idPosed = image::loadImage(dir / "cap" / "static_relit" / "neutral" / "cam1_00005.png");
+  ASSERT_TRUE(idPosed) << idPosed.error().message();
+  const double restDiff = meanAbsDifference(*idPosed, *atRest);
+  const double truthDiff = meanAbsDifference(*truthPosed, *atRest);
+  std::printf("relit neutral vs static at rest: identity heads %.5f, truth heads %.5f (mean |difference|)\n", restDiff,
+              truthDiff);
+  EXPECT_LT(restDiff, 0.01) << "identity-posed relit neutral vs the static at rest";
+  EXPECT_GT(truthDiff, 4.0 * restDiff + 0.002) << "the truth-posed one must differ (the head moved)";
+
+  // Another lighting than the capture's: the scene check warns (the render still runs).
+  test::CommandResult wrongScene =
+      test::runIra("capture relight " + q + "cap' --skin-map-size 64 --views 1 --stride 10 --lighting uncontrolled");
+  EXPECT_EQ(wrongScene.exitCode, 0) << wrongScene.output;
+  EXPECT_NE(wrongScene.output.find("probably not"), std::string::npos) << wrongScene.output;
+
+  // Errors: a bad transforms.json names the field; too few frames; a non-synthetic capture.
+  ASSERT_TRUE(writeTextAtomic(dir / "bad.json", R"([{"frame": 0, "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "t": [0, "x", 0]}])"));
+  test::CommandResult bad = test::runIra("capture relight " + q + "cap' --poses " + q + "bad.json'");
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.output.find("[0].t[1]"), std::string::npos) << bad.output;
+  ASSERT_TRUE(writeTextAtomic(dir / "short.json", R"([{"frame": 0, "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "t": [0, 0, 0]}])"));
+  test::CommandResult shortRun = test::runIra("capture relight " + q + "cap' --poses " + q + "short.json'");
+  EXPECT_NE(shortRun.exitCode, 0);
+  EXPECT_NE(shortRun.output.find("short.json"), std::string::npos) << shortRun.output;
+  nlohmann::json cap = readJson(dir / "cap" / "capture.json");
+  cap["description"] = "studio capture, 2 views";
+  ASSERT_TRUE(writeTextAtomic(dir / "cap" / "capture.json", cap.dump(1)));
+  test::CommandResult real = test::runIra("capture relight " + q + "cap'");
+  EXPECT_NE(real.exitCode, 0);
+  EXPECT_NE(real.output.find("not a synthetic capture"), std::string::npos) << real.output;
+  EXPECT_NE(real.output.find("description"), std::string::npos) << real.output;
+}
+
+}  // namespace
+}  // namespace ira
