@@ -11,6 +11,7 @@ namespace ira::capture {
 namespace fs = std::filesystem;
 using detail::Fields;
 using detail::Json;
+using detail::parseJson;
 
 int Capture::staticIndex(const std::string& name) const {
   for (std::size_t i = 0; i < statics.size(); ++i) {
@@ -159,12 +160,7 @@ Expected<Capture> loadCapture(const fs::path& folderOrJson, bool checkFiles) {
   std::error_code ec;
   const fs::path file = fs::is_directory(folderOrJson, ec) ? folderOrJson / "capture.json" : folderOrJson;
   IRA_TRY_ASSIGN(const std::string text, readTextFile(file));
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return Error::invalidInput(std::string("JSON syntax error: ") + e.what()).inFile(file);
-  }
+  IRA_TRY_ASSIGN(const Json root, parseJson(text, file));
   Fields f{file};
   IRA_TRY(f.checkKeys(root, "", {"version", "description", "fps", "frame_count", "primary_camera", "cameras",
                                  "static_poses", "region_maps", "ground_truth"}));

@@ -25,6 +25,7 @@ namespace ira::capture {
 namespace fs = std::filesystem;
 using detail::Fields;
 using detail::Json;
+using detail::parseJson;
 
 namespace {
 
@@ -300,12 +301,7 @@ Status saveFlowGraph(const fs::path& path, const FlowGraph& g) {
 
 Expected<FlowGraph> loadFlowGraph(const fs::path& path) {
   IRA_TRY_ASSIGN(const std::string text, readTextFile(path));
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return Error::invalidInput(std::string("JSON syntax error: ") + e.what()).inFile(path);
-  }
+  IRA_TRY_ASSIGN(const Json root, parseJson(text, path));
   Fields f{path};
   IRA_TRY(f.checkKeys(root, "", {"version", "capture", "fps", "frame_count", "graph_view", "graph_size", "flow_method",
                                  "voting", "regions", "static_poses", "temporal_edges", "static_edges"}));

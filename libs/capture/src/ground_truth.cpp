@@ -12,6 +12,7 @@ namespace ira::capture {
 namespace fs = std::filesystem;
 using detail::Fields;
 using detail::Json;
+using detail::parseJson;
 
 static_assert(std::endian::native == std::endian::little, "the .f32 files are little-endian");
 
@@ -108,12 +109,7 @@ Status saveGroundTruth(const GroundTruth& truth, const std::vector<float>& posit
 
 Expected<GroundTruth> loadGroundTruth(const fs::path& truthJson) {
   IRA_TRY_ASSIGN(const std::string text, readTextFile(truthJson));
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return Error::invalidInput(std::string("JSON syntax error: ") + e.what()).inFile(truthJson);
-  }
+  IRA_TRY_ASSIGN(const Json root, parseJson(text, truthJson));
   Fields f{truthJson};
   IRA_TRY(f.checkKeys(root, "", {"version", "fps", "frame_count", "vertex_count", "units", "mesh", "positions",
                                  "static_positions", "shape_names", "weights", "head_transforms", "static_poses"}));

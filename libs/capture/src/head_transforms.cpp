@@ -11,16 +11,12 @@ namespace ira::capture {
 namespace fs = std::filesystem;
 using detail::Fields;
 using detail::Json;
+using detail::parseJson;
 
 Expected<std::vector<Affine3f>> readHeadTransforms(const fs::path& transformsJson) {
   const fs::path& file = transformsJson;
   IRA_TRY_ASSIGN(const std::string text, readTextFile(file));
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return Error::invalidInput(std::string("JSON syntax error: ") + e.what()).inFile(file);
-  }
+  IRA_TRY_ASSIGN(const Json root, parseJson(text, file));
   const Fields f{file};
   if (!root.is_array()) return Error::invalidInput("expected an array of per-frame transforms, got " + Fields::typeName(root)).inFile(file);
   if (root.empty()) return Error::invalidInput("no transforms (empty array)").inFile(file);

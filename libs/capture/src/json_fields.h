@@ -14,6 +14,15 @@ namespace ira::capture::detail {
 
 using Json = nlohmann::json;
 
+// Parses `text`, read from `file`; a syntax error names the file.
+inline Expected<Json> parseJson(const std::string& text, const std::filesystem::path& file) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    return Error::invalidInput(std::string("JSON syntax error: ") + e.what()).inFile(file);
+  }
+}
+
 struct Fields {
   std::filesystem::path file;
 

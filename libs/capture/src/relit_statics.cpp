@@ -17,6 +17,7 @@ namespace ira::capture {
 namespace fs = std::filesystem;
 using detail::Fields;
 using detail::Json;
+using detail::parseJson;
 
 int RelitStatics::keyFrame(int frame) const {
   const int stride = std::max(1, frameStride);
@@ -174,12 +175,7 @@ Status saveRelitStatics(const RelitStatics& relit) {
 Expected<RelitStatics> loadRelitStatics(const fs::path& folderOrJson) {
   const fs::path file = fs::is_directory(folderOrJson) ? folderOrJson / "relit.json" : folderOrJson;
   IRA_TRY_ASSIGN(const std::string text, readTextFile(file));
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return Error::invalidInput(std::string("JSON syntax error: ") + e.what()).inFile(file);
-  }
+  IRA_TRY_ASSIGN(const Json root, parseJson(text, file));
   Fields f{file};
   IRA_TRY_ASSIGN(const Json* version, f.require(root, "", "version"));
   IRA_TRY_ASSIGN(const int v, f.integer(*version, "version", 0));
