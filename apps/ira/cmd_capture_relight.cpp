@@ -144,16 +144,9 @@ Status runRelight(const RelightOptions& o) {
     rp.headSource = fs::absolute(o.poses).lexically_normal().string();
   }
 
-  fs::path ictFolder;
-  if (o.ict) {
-    ictFolder = *o.ict;
-  } else {
-    const DataLocation location = locateData(o.data);
-    ictFolder = location.root / "ict-facekit";
-  }
   face::IctLoadOptions load;
   load.identities = false;
-  IRA_TRY_ASSIGN(const face::FaceModel model, face::loadIctFaceKit(ictFolder, load));
+  IRA_TRY_ASSIGN(const face::FaceModel model, face::loadIctFaceKit(ictFolder(o.ict, o.data), load));
   std::unique_ptr<render::VulkanContext> ctx;
   if (cp.renderer == capture::CaptureRenderer::kVulkan) {
     IRA_TRY_ASSIGN(ctx, render::VulkanContext::create());

@@ -60,16 +60,9 @@ std::string hours(double s) {
 }
 
 Status runSolve(const SolveOptions& o) {
-  fs::path ictFolder;
-  if (o.ict) {
-    ictFolder = *o.ict;
-  } else {
-    const DataLocation location = locateData(o.data);
-    ictFolder = location.root / "ict-facekit";
-  }
   face::IctLoadOptions load;
   load.identities = false;
-  IRA_TRY_ASSIGN(const face::FaceModel model, face::loadIctFaceKit(ictFolder, load));
+  IRA_TRY_ASSIGN(const face::FaceModel model, face::loadIctFaceKit(ictFolder(o.ict, o.data), load));
   capture::SolveLoadOptions lo;
   lo.neutralOnly = o.neutralOnly;
   lo.relitStatics = !o.noRelit;

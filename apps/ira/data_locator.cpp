@@ -5,6 +5,10 @@
 namespace ira::cli {
 namespace fs = std::filesystem;
 
+fs::path ictFolder(const std::optional<fs::path>& ict, const std::optional<fs::path>& data) {
+  return ict ? *ict : locateData(data).root / "ict-facekit";
+}
+
 DataLocation locateData(const std::optional<fs::path>& explicitDir) {
   std::error_code ec;
   if (explicitDir) {

@@ -18,6 +18,11 @@ struct DataLocation {
 // is returned anyway (how = "--data (missing)") so the caller can report it.
 DataLocation locateData(const std::optional<std::filesystem::path>& explicitDir);
 
+// The ICT-FaceKit folder for a command with --ict DIR and --data DIR: ict when given, else
+// <locateData(data).root>/ict-facekit (loadIctFaceKit names what is missing there).
+std::filesystem::path ictFolder(const std::optional<std::filesystem::path>& ict,
+                                const std::optional<std::filesystem::path>& data);
+
 // One asset the demo can use, and whether it is present under the root.
 struct Asset {
   std::string name;                  // "ICT-FaceKit neutral mesh"

@@ -30,6 +30,7 @@
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
 #include "ira/face/ict_facekit.h"
+#include "true_flows.h"
 
 namespace fs = std::filesystem;
 using namespace ira;
@@ -49,28 +50,6 @@ nlohmann::json energyJson(const EnergyTerms& e) {
 nlohmann::json errorJson(const TrackingError& e, double fps) {
   return {{"mean_mm", e.meanMm}, {"p95_mm", e.p95Mm}, {"aligned_mean_mm", e.alignedMeanMm}, {"slope_mm_per_s", e.slopeMmPerSecond(fps)},
           {"per_frame_mm", e.perFrameMm}};
-}
-
-// Oracle: every flow replaced by the true flow of the drawn meshes (surface_raster.h), confidence
-// 1 where known: what the solve reaches when the flows are perfect.
-Status useTrueFlows(SolveInput& input, const face::FaceModel& model, const GroundTruth& truth) {
-  const PartMesh drawn = extractParts(model, syntheticCaptureParts());
-  auto positions = [&](bool isStatic, int index) -> Expected<std::vector<Vec3f>> {
-    IRA_TRY_ASSIGN(const std::vector<Vec3f> all, isStatic ? readStaticPositions(truth, index) : readTruthPositions(truth, index));
-    return drawn.gather(all);
-  };
-  auto replace = [&](SolveEdge& e, bool staticSource) -> Status {
-    IRA_TRY_ASSIGN(const std::vector<Vec3f> a, positions(staticSource, e.p));
-    IRA_TRY_ASSIGN(const std::vector<Vec3f> b, positions(false, e.q));
-    for (std::size_t c = 0; c < input.cameras.size(); ++c) {
-      e.views[c].flow = trueFlow(drawn.mesh, a, b, input.cameras[c]);
-      e.views[c].confidence = image::Image(e.views[c].flow.width(), e.views[c].flow.height(), 1, 1.0f);
-    }
-    return {};
-  };
-  for (SolveEdge& e : input.temporal) IRA_TRY(replace(e, false));
-  for (SolveEdge& e : input.statics) IRA_TRY(replace(e, true));
-  return {};
 }
 
 // The temporal texture variance (texture_variance.h, Fig. 15) of a tracked sequence: the primary
@@ -214,7 +193,7 @@ int main(int argc, char** argv) {
     auto truth = loadGroundTruth(input->capture.groundTruth);
     if (!truth) return fail(truth.error());
     if (run == "trueflow") {
-      if (Status st = useTrueFlows(*input, *model, *truth); !st) return fail(st.error());
+      if (Status st = bench::useTrueFlows(*input, *model, *truth); !st) return fail(st.error());
     }
     const double fps = input->capture.fps;
     const std::size_t vf = input->mesh.size() * std::size_t(input->graph.frameCount);

@@ -36,6 +36,7 @@
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
 #include "ira/face/ict_facekit.h"
+#include "true_flows.h"
 
 namespace fs = std::filesystem;
 using namespace ira;
@@ -77,33 +78,6 @@ Split splitError(const SolveInput& input, const PoseState& s, const Affine3f& he
   c /= n;
   out.translationMm = 10.0 * ((s.R * c + s.t) - (M * c + T)).norm();
   return out;
-}
-
-// Oracle flows (surface_raster.h trueFlow of the drawn meshes, confidence 1) on the temporal and/or
-// static edges: which flows limit the keyframes.
-Status useTrueFlows(SolveInput& input, const face::FaceModel& model, const GroundTruth& truth, bool temporal,
-                    bool statics) {
-  const PartMesh drawn = extractParts(model, syntheticCaptureParts());
-  auto positions = [&](bool isStatic, int index) -> Expected<std::vector<Vec3f>> {
-    IRA_TRY_ASSIGN(const std::vector<Vec3f> all, isStatic ? readStaticPositions(truth, index) : readTruthPositions(truth, index));
-    return drawn.gather(all);
-  };
-  auto replace = [&](SolveEdge& e, bool staticSource) -> Status {
-    IRA_TRY_ASSIGN(const std::vector<Vec3f> a, positions(staticSource, e.p));
-    IRA_TRY_ASSIGN(const std::vector<Vec3f> b, positions(false, e.q));
-    for (std::size_t c = 0; c < input.cameras.size(); ++c) {
-      e.views[c].flow = trueFlow(drawn.mesh, a, b, input.cameras[c]);
-      e.views[c].confidence = image::Image(e.views[c].flow.width(), e.views[c].flow.height(), 1, 1.0f);
-    }
-    return {};
-  };
-  if (temporal) {
-    for (SolveEdge& e : input.temporal) IRA_TRY(replace(e, false));
-  }
-  if (statics) {
-    for (SolveEdge& e : input.statics) IRA_TRY(replace(e, true));
-  }
-  return {};
 }
 
 // The truth's heads, each turned by `degrees` about a random axis through `centre` (head
@@ -251,7 +225,7 @@ int main(int argc, char** argv) {
   for (std::string run; std::getline(ss, run, ',');) {
     SolveInput input = *input0;
     if (run == "truestatic" || run == "truetemporal" || run == "trueall") {
-      if (Status st = useTrueFlows(input, *model, *truth, run != "truestatic", run != "truetemporal"); !st) return fail(st.error());
+      if (Status st = bench::useTrueFlows(input, *model, *truth, run != "truestatic", run != "truetemporal"); !st) return fail(st.error());
     }
     input.mesh.rigidity = makeSolveMesh(*model, run == "soft1e4" ? 1e-4 : 0.01).rigidity;
     TrackingParams tp;
