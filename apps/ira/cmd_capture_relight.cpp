@@ -1,4 +1,4 @@
-// `ira capture relight CAPTURE [--poses truth|PATH/transforms.json]`: renders the relit, posed
+// `ira capture relight CAPTURE [--poses truth|PATH/transforms.json] [--graph GRAPH]`: renders the relit, posed
 // statics of a synthetic capture (relit_statics.h, course notes lines 683-689: "For every 5th
 // performance frame, we compute a relighted rendering of each static scan with roughly similar
 // rigid head motion") into CAPTURE/static_relit/, posed with the truth's head transforms or with
@@ -7,6 +7,7 @@
 // `ira capture relight CAPTURE --poses A/transforms.json`, then `ira capture solve G --out B`.
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@
 #include "data_locator.h"
 #include "ira/capture/capture_folder.h"
 #include "ira/capture/capture_frames.h"
+#include "ira/capture/flow_graph.h"
 #include "ira/capture/ground_truth.h"
 #include "ira/capture/head_transforms.h"
 #include "ira/capture/relit_statics.h"
@@ -49,6 +51,7 @@ struct RelightOptions {
   int skinMapSize = 512;
   std::uint32_t seed = 1;
   std::optional<fs::path> data, ict;
+  std::optional<fs::path> graph;  // --graph: only the statics that graph's static edges use
 };
 
 // Rotation angle (deg) of a * b^-1 and the mean distance (mm) of `points` (head coordinates, cm)
@@ -117,6 +120,23 @@ Status runRelight(const RelightOptions& o) {
         return Error::invalidInput("expected view indices like 2,3, got '" + o.views + "'").atField("--views");
       }
     }
+  }
+  // --graph: only the (pose, key frame) statics the graph's static edges use (a tenth of all with
+  // the 30-pose set; the solve needs no others, the graph construction needs all).
+  std::size_t imagesPerView = cap.statics.size() * std::size_t((cap.frameCount + std::max(1, o.stride) - 1) / std::max(1, o.stride));
+  if (o.graph) {
+    const fs::path graphJson = fs::is_directory(*o.graph) ? *o.graph / "graph.json" : *o.graph;
+    IRA_TRY_ASSIGN(const capture::FlowGraph graph, capture::loadFlowGraph(graphJson));
+    if (fs::weakly_canonical(graph.capture) != fs::weakly_canonical(cap.folder)) {
+      return Error::invalidInput("the graph is of another capture (" + graph.capture.string() + ")").inFile(graphJson);
+    }
+    rp.pairs = capture::relitPairsOfGraph(graph);
+    capture::RelitStatics grid;
+    grid.frameStride = std::max(1, o.stride);
+    grid.frameCount = cap.frameCount;
+    std::set<std::pair<int, int>> unique;
+    for (const auto& [pose, frame] : rp.pairs) unique.insert({pose, grid.keyFrame(frame)});
+    imagesPerView = unique.size();
   }
   capture::GroundTruth truth;
   bool haveTruth = false;
@@ -195,16 +215,17 @@ Status runRelight(const RelightOptions& o) {
   }
   const std::size_t keys = std::size_t((cap.frameCount + std::max(1, o.stride) - 1) / std::max(1, o.stride));
   const std::size_t views = rp.views.empty() ? std::size_t(cap.viewCount()) : rp.views.size();
-  std::printf("relight %s: %zu static poses x %zu key frames x %zu views, heads from %s, %s renderer, %s lighting\n",
-              cap.folder.string().c_str(), cap.statics.size(), keys, views, rp.headSource.c_str(), o.renderer.c_str(),
-              cp.lighting == capture::CaptureLighting::kEven ? "even" : "uncontrolled");
-  Progress progress("relit statics", cap.statics.size() * keys * views, "images");
+  std::printf("relight %s: %zu static poses x %zu key frames (%zu of them drawn) x %zu views, heads from %s, %s renderer, "
+              "%s lighting\n",
+              cap.folder.string().c_str(), cap.statics.size(), keys, imagesPerView, views, rp.headSource.c_str(),
+              o.renderer.c_str(), cp.lighting == capture::CaptureLighting::kEven ? "even" : "uncontrolled");
+  Progress progress("relit statics", imagesPerView * views, "images");
   const Timer timer;
   IRA_TRY_ASSIGN(const capture::RelitStatics relit,
                  capture::renderRelitStatics(ctx.get(), model, cap, truth, cp, rp, [&](int, int) { progress.advance(); }));
   progress.finish();
-  std::printf("wrote %s (%zu images, %.1f s)\n", (relit.folder / "relit.json").string().c_str(),
-              cap.statics.size() * keys * views, timer.seconds());
+  std::printf("wrote %s (%zu images, %.1f s)\n", (relit.folder / "relit.json").string().c_str(), imagesPerView * views,
+              timer.seconds());
   if (haveTruth && !rp.heads.empty()) {
     // How far the given poses are from the truth (synthetic captures only), over the face region
     // the solve's errors are measured on (SolveMesh::evaluation, as ira_bench_capture_solve_drift).
@@ -246,6 +267,9 @@ void addCaptureRelightCommand(CLI::App& capture) {
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_option("--seed", s.seed, "Random seed the capture was made with (skin)")->capture_default_str();
+  cmd->add_option("--graph", s.graph,
+                  "Only the statics this flow graph's static edges use (enough for `ira capture solve`, not for "
+                  "`ira capture graph`)");
   cmd->add_option("--data", s.data, "Shared data folder (uses ict-facekit/)");
   cmd->add_option("--ict", s.ict, "The ict-facekit folder");
   cmd->callback([] {

@@ -24,6 +24,7 @@
 #include "ira/core/timer.h"
 #include "ira/face/ict_facekit.h"
 #include "ira/face/morph_animation_gltf.h"
+#include "ira/flow/flow_method.h"
 #include "ira/mesh/obj_io.h"
 #include "report.h"
 
@@ -45,6 +46,8 @@ struct SolveOptions {
   std::string method = "gn";  // --method gn|trws (issue 12, Lazy DDMS-TRWS)
   bool noRelit = false;            // --no-relit: static edges from the statics at rest
   std::string background = "auto";  // --background auto|on|off (SolveParams::background)
+  std::string staticFlow = "dis-variational";  // --static-flow: method of the relit static flows
+  std::string staticFlows = "both";  // --static-flows forward|checked|both (StaticFlowDirections)
 };
 
 nlohmann::json errorJson(const capture::TrackingError& e, double fps) {
@@ -66,6 +69,22 @@ Status runSolve(const SolveOptions& o) {
   capture::SolveLoadOptions lo;
   lo.neutralOnly = o.neutralOnly;
   lo.relitStatics = !o.noRelit;
+  const auto staticFlow = flow::parseFlowMethod(o.staticFlow);
+  if (!staticFlow) {
+    return Error::invalidInput("unknown flow method '" + o.staticFlow + "' (expected one of " + flow::flowMethodNames() + ")")
+        .atField("--static-flow");
+  }
+  lo.staticFlow = *staticFlow;
+  using Directions = capture::SolveLoadOptions::StaticFlowDirections;
+  if (o.staticFlows == "forward") {
+    lo.staticFlowDirections = Directions::kForward;
+  } else if (o.staticFlows == "checked") {
+    lo.staticFlowDirections = Directions::kChecked;
+  } else if (o.staticFlows == "both") {
+    lo.staticFlowDirections = Directions::kBoth;
+  } else {
+    return Error::invalidInput("expected forward, checked or both, got '" + o.staticFlows + "'").atField("--static-flows");
+  }
   capture::SolveParams::Background background = capture::SolveParams::Background::kAuto;
   if (o.background == "on") {
     background = capture::SolveParams::Background::kOn;
@@ -92,7 +111,8 @@ Status runSolve(const SolveOptions& o) {
               input.mesh.size(), loadSeconds);
   const bool relitUsed = std::any_of(input.statics.begin(), input.statics.end(),
                                      [](const capture::SolveEdge& e) { return e.posedSource; });
-  std::printf("static edges: %s\n", relitUsed ? "relit, posed statics (static_relit/)" : "statics at rest");
+  std::printf("static edges: %s\n", relitUsed ? ("relit, posed statics (static_relit/), " + o.staticFlow + " flows").c_str()
+                                               : "statics at rest");
 
   // --- method switch (issue 12, Lazy DDMS-TRWS) ---
   const auto method = capture::parseSolveMethod(o.method);
@@ -215,7 +235,9 @@ Status runSolve(const SolveOptions& o) {
   report["params"] = {{"lambda", tp.solve.lambda}, {"zeta", tp.solve.zeta}, {"gamma", tp.solve.gamma},
                       {"outer_iterations", tp.solve.outerIterations}, {"tween_outer_iterations", tp.tweenOuterIterations},
                       {"neutral_only", o.neutralOnly}, {"keyframes", tp.keyframes},
-                      {"relit_statics", relitUsed}, {"background", o.background}};
+                      {"relit_statics", relitUsed}, {"static_flow", relitUsed ? o.staticFlow : "graph"},
+                      {"static_flows", relitUsed ? o.staticFlows : "graph"},
+                      {"background", o.background}};
   report["timings_s"] = {{"graph", o.graphSeconds}, {"flow", o.flowSeconds}, {"read", loadSeconds},
                          {"key", result.keySeconds}, {"tween", result.tweenSeconds}, {"write", writeSeconds}};
   nlohmann::json its = nlohmann::json::array();
@@ -302,6 +324,12 @@ void addCaptureSolveCommand(CLI::App& capture) {
   cmd->add_option("--flow-seconds", s.flowSeconds, "Full-resolution flow time for the report");
   cmd->add_option("--method", s.method, "Minimiser: gn (Gauss-Newton + PCG) or trws (Lazy DDMS-TRWS)")->capture_default_str();
   cmd->add_flag("--no-relit", s.noRelit, "Ignore the capture's static_relit/ (static edges from the statics at rest)");
+  cmd->add_option("--static-flow", s.staticFlow,
+                  "Flow method of the relit static-to-frame flows: " + flow::flowMethodNames())->capture_default_str();
+  cmd->add_option("--static-flows", s.staticFlows,
+                  "Relit static flows: forward (inverted for E_corr^qp), checked (+ forward-backward consistency "
+                  "on the confidence), both (checked, and the backward flow as f_qp)")
+      ->capture_default_str();
   cmd->add_option("--background", s.background,
                   "Background segmentation of the flows: auto (uncontrolled captures), on, off")->capture_default_str();
   cmd->callback([] {

@@ -10,7 +10,10 @@
 // Options: --graph DIR (required), --ict DIR (default <data>/ict-facekit), --runs a,b,c,
 // --out FILE.json, --threads N (worker limit, default all), --plot FILE.png (per-frame error of
 // views6 blue, chain red, rest pose grey), --texture-size N (UV size of the temporal texture variance
-// of views6, chain and the truth, texture_variance.h; 0 = off, default 256).
+// of views6, chain and the truth, texture_variance.h; 0 = off, default 256), --static-flow METHOD
+// (flow method of the relit static-to-frame flows, flow_method.h names; default dis-variational),
+// --static-flows forward|checked|both (their directions, SolveLoadOptions::staticFlowDirections;
+// default both).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,6 +33,7 @@
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
 #include "ira/face/ict_facekit.h"
+#include "static_flow_args.h"
 #include "true_flows.h"
 
 namespace fs = std::filesystem;
@@ -124,6 +128,7 @@ image::Image plotCurves(const std::vector<std::pair<std::vector<double>, Vec3f>>
 int main(int argc, char** argv) {
   fs::path data = std::getenv("IRA_DATA") ? fs::path(std::getenv("IRA_DATA")) : fs::path(IRA_BENCH_DATA_DIR);
   fs::path graphDir, ict, out = "capture_solve_bench.json";
+  bench::StaticFlowArgs staticArgs;  // --static-flow METHOD, --static-flows forward|checked|both
   std::string runs = "views6,views2,views1,chain,noshape,nowrap,neutral";
   int threads = 0;
   fs::path stateDir;     // --state DIR: per-pose results of views6 (resumable, solve_tracking.h)
@@ -133,6 +138,9 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
     if (a == "--graph") graphDir = next();
+    else if (std::string error; staticArgs.parse(a, next, error)) {
+      if (!error.empty()) return std::fprintf(stderr, "%s\n", error.c_str()), 2;
+    }
     else if (a == "--ict") ict = next();
     else if (a == "--runs") runs = next();
     else if (a == "--out") out = next();
@@ -172,6 +180,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, TextureVarianceResult>> variances;  // views6, truth, chain
   for (const std::string& run : list) {
     SolveLoadOptions lo;
+    staticArgs.apply(lo);
     TrackingParams tp;
     if (run == "views2" || run == "views1") {
       auto cap = loadFlowGraph(graphDir / "graph.json");

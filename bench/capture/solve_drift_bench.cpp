@@ -14,8 +14,11 @@
 // or with --relit-perturb DEG,MM[,SEED] by the truth perturbed per key frame by a rotation of DEG
 // degrees about a random axis through the face centre and a translation of MM mm in a random
 // direction (std::mt19937 seeded by SEED, default 1): how rough may the relit head pose be.
-// --relit-stride N renders every N-th frame (default 5, the notes'), only for the --views given;
-// --no-relit solves with the statics at rest even when the capture has static_relit/.
+// --relit-stride N renders every N-th frame (default 5, the notes'), only for the --views given
+// (--relit-edges-only: only the statics the graph's static edges use);
+// --no-relit solves with the statics at rest even when the capture has static_relit/; --static-flow
+// METHOD (flow_method.h name) computes the relit static-to-frame flows with METHOD,
+// --static-flows forward|checked|both sets their directions (SolveLoadOptions::staticFlowDirections).
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -36,6 +39,7 @@
 #include "ira/core/parallel.h"
 #include "ira/core/timer.h"
 #include "ira/face/ict_facekit.h"
+#include "static_flow_args.h"
 #include "true_flows.h"
 
 namespace fs = std::filesystem;
@@ -115,6 +119,7 @@ std::pair<double, double> poseError(const Affine3f& a, const Affine3f& b, const 
 int main(int argc, char** argv) {
   fs::path data = std::getenv("IRA_DATA") ? fs::path(std::getenv("IRA_DATA")) : fs::path(IRA_BENCH_DATA_DIR);
   fs::path graphDir, out = "capture_solve_drift.json";
+  bench::StaticFlowArgs staticArgs;  // --static-flow METHOD, --static-flows forward|checked|both
   std::string runs = "base,outer12,trueinit";
   std::vector<int> views;
   bool renderRelit = false;
@@ -123,17 +128,22 @@ int main(int argc, char** argv) {
   unsigned perturbSeed = 1;
   bool perturb = false;
   int relitStride = 5;
+  bool relitEdgesOnly = false;  // --relit-edges-only: only the statics the graph's static edges use
   bool noRelit = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
     if (a == "--graph") graphDir = next();
+    else if (std::string error; staticArgs.parse(a, next, error)) {
+      if (!error.empty()) return std::fprintf(stderr, "%s\n", error.c_str()), 2;
+    }
     else if (a == "--runs") runs = next();
     else if (a == "--out") out = next();
     else if (a == "--render-relit") renderRelit = true;
     else if (a == "--relit-poses") relitPoses = next();
     else if (a == "--relit-stride") relitStride = std::atoi(next().c_str());
     else if (a == "--no-relit") noRelit = true;
+    else if (a == "--relit-edges-only") relitEdgesOnly = true;
     else if (a == "--relit-perturb") {
       const std::string v = next();
       if (std::sscanf(v.c_str(), "%lf,%lf,%u", &perturbDeg, &perturbMm, &perturbSeed) < 2) {
@@ -172,6 +182,7 @@ int main(int argc, char** argv) {
     RelitStaticsParams rp;
     rp.frameStride = relitStride;
     rp.views = views;
+    if (relitEdgesOnly) rp.pairs = relitPairsOfGraph(*graph);
     // Face centre (head coordinates): the centroid of the tracked mesh's evaluation vertices.
     const SolveMesh mesh = makeSolveMesh(*model);
     Vec3f centre = Vec3f::Zero();
@@ -208,6 +219,7 @@ int main(int argc, char** argv) {
                 "offset mean %.3f mm (max %.3f)\n", sumDeg / n, maxDeg, sumMm / n, maxMm);
   }
   SolveLoadOptions lo;
+  staticArgs.apply(lo);
   lo.views = views;
   lo.relitStatics = !noRelit;
   auto input0 = loadSolveInput(graphDir, *model, lo);

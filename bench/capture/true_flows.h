@@ -1,7 +1,9 @@
 #pragma once
 // Oracle flows for the solve benchmarks (solve_bench.cpp, solve_drift_bench.cpp): every flow of
 // the chosen edges replaced by the true flow of the drawn meshes (surface_raster.h trueFlow),
-// confidence 1 where known: what the solve reaches when the flows are perfect.
+// confidence 1 where known: what the solve reaches when the flows are perfect. A posed static
+// (SolveEdge::posedSource, relit statics) is drawn at its rest shape moved by (sourceR, sourceT),
+// as its images show it.
 #include <vector>
 
 #include "ira/capture/ground_truth.h"
@@ -23,7 +25,10 @@ inline Status useTrueFlows(SolveInput& input, const face::FaceModel& model, cons
     return drawn.gather(all);
   };
   auto replace = [&](SolveEdge& e, bool staticSource) -> Status {
-    IRA_TRY_ASSIGN(const std::vector<Vec3f> a, positions(staticSource, e.p));
+    IRA_TRY_ASSIGN(std::vector<Vec3f> a, positions(staticSource, e.p));
+    if (e.posedSource) {
+      for (Vec3f& v : a) v = (e.sourceR * v.cast<double>() + e.sourceT).cast<float>();
+    }
     IRA_TRY_ASSIGN(const std::vector<Vec3f> b, positions(false, e.q));
     for (std::size_t c = 0; c < input.cameras.size(); ++c) {
       e.views[c].flow = trueFlow(drawn.mesh, a, b, input.cameras[c]);

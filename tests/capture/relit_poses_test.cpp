@@ -5,6 +5,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "ira/capture/head_transforms.h"
 #include "ira/capture/relit_statics.h"
 #include "test_data.h"
@@ -187,6 +189,45 @@ TEST(RelitStaticsJson, Version2BadHeadsNameTheField) {
   auto missing = loadRelitStatics(folder);
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().message().find("head_transform"), std::string::npos) << missing.error().message();
+}
+
+TEST(RelitStaticsJson, RenderedPairsRoundTripAndNameBadEntries) {
+  const fs::path folder = test::scratchDir() / "relit_pairs" / "static_relit";
+  fs::create_directories(folder);
+  RelitStatics r = sampleRelit(folder);
+  r.renderedPairs = {{0, 0}, {1, 5}};
+  ASSERT_TRUE(saveRelitStatics(r));
+  auto back = loadRelitStatics(folder);
+  ASSERT_TRUE(back) << back.error().message();
+  EXPECT_EQ(back->renderedPairs, r.renderedPairs);
+  // hasImage looks up the frame's key frame: frames 6 and 7 -> key 5, 8 -> key 10.
+  EXPECT_TRUE(back->hasImage(1, 6));
+  EXPECT_TRUE(back->hasImage(1, 7));
+  EXPECT_FALSE(back->hasImage(1, 8));
+  EXPECT_FALSE(back->hasImage(0, 5));
+  EXPECT_TRUE(back->hasImage(0, 2));
+  // Without rendered_pairs every pose at every key frame is there.
+  ASSERT_TRUE(saveRelitStatics(sampleRelit(folder)));
+  auto all = loadRelitStatics(folder);
+  ASSERT_TRUE(all);
+  EXPECT_TRUE(all->renderedPairs.empty());
+  EXPECT_TRUE(all->hasImage(0, 5) && all->hasImage(1, 11));
+  // A key frame not in "frames", a pose out of range and a short entry are named.
+  r.renderedPairs = {{1, 5}};
+  ASSERT_TRUE(saveRelitStatics(r));
+  nlohmann::json root;
+  {
+    std::ifstream in(folder / "relit.json");
+    root = nlohmann::json::parse(in);
+  }
+  for (const char* bad : {"[[1, 6]]", "[[2, 5]]", "[[1]]"}) {
+    nlohmann::json t = root;
+    t["rendered_pairs"] = nlohmann::json::parse(bad);
+    writeText(folder / "relit.json", t.dump());
+    auto e = loadRelitStatics(folder);
+    ASSERT_FALSE(e) << bad;
+    EXPECT_NE(e.error().message().find("rendered_pairs[0]"), std::string::npos) << e.error().message();
+  }
 }
 
 }  // namespace

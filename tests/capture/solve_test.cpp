@@ -256,6 +256,45 @@ TEST(SolveEnergy, PosedSourceEdgesUseTheTransformTheSourceWasDrawnWith) {
   EXPECT_GT(solve(false), 0.5 * h.norm());
 }
 
+// A computed q -> p flow (SolveEdgeView::reverseFlow, the notes' f_qp of (2)) drives E_corr^qp
+// instead of the inverted p -> q flow: the exact reverse of an in-plane motion recovers it as the
+// inversion does, and a reverse flow that says the patch moved further pulls the solution towards
+// that motion (it is used, with its own confidence: at confidence 0 it counts for nothing).
+TEST(SolveEnergy, ReverseFlowsDriveTheQpCorrespondence) {
+  const Vec3d move(0.3, -0.2, 0.0), extra(0.4, 0.0, 0.0);  // in the plane: q's surface is still z = 0
+  std::vector<Vec3d> truth;
+  const SolveInput base = planeInput({-30.0, 0.0, 30.0}, move);
+  for (const Vec3d& p : base.mesh.artist) truth.push_back(p + move);
+  auto solve = [&](const Vec3d* reverseMove, float reverseConfidence) {
+    SolveInput in = base;
+    if (reverseMove != nullptr) {
+      for (std::size_t c = 0; c < in.cameras.size(); ++c) {
+        in.temporal[0].views[c].reverseFlow = planeFlow(in.cameras[c], -*reverseMove);
+        in.temporal[0].views[c].reverseConfidence =
+            image::Image(in.cameras[c].width, in.cameras[c].height, 1, reverseConfidence);
+      }
+    }
+    const SolveGraph g = twoPoseGraph(in);
+    std::vector<PoseState> states(2, artistPose(in));
+    SolveParams params;
+    params.updateRigid = false;
+    minimizeEnergy(in, g, states, params, false);
+    return meanDistance(states[1], truth);
+  };
+  const double inverted = solve(nullptr, 1.0f);
+  const double exact = solve(&move, 1.0f);
+  const Vec3d further = move + extra;
+  const double pulled = solve(&further, 1.0f);
+  const double ignored = solve(&further, 0.0f);
+  std::printf("mean error (cm), move %.3f: inverted %.4f, exact reverse %.4f, reverse +%.2f %.4f, at confidence 0 %.4f\n",
+              move.norm(), inverted, exact, extra.norm(), pulled, ignored);
+  EXPECT_LT(inverted, 0.06 * move.norm());
+  EXPECT_LT(exact, 0.06 * move.norm());
+  EXPECT_GT(pulled, 0.3 * extra.norm()) << "the reverse flow must move the solution";
+  EXPECT_LT(pulled, 0.7 * extra.norm()) << "forward and reverse flows weigh alike";
+  EXPECT_LT(ignored, 0.1 * move.norm()) << "at confidence 0 only the (exact) forward flow remains";
+}
+
 // Section 6 (notes 690-697): the current estimate of pose 0 is 15 % larger than the patch the
 // camera sees, so its rim projects onto the background, whose flow is zero while the patch moves.
 // Without the background segmentation the rim "sticks" to the background; with it (Background::kOn,

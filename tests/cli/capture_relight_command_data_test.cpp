@@ -2,13 +2,16 @@
 // truth's heads relit.json (version 2) records exactly the truth's head of every key frame; with a
 // transforms.json of identity heads the relit neutral reproduces the capture's own static scan at
 // rest (same scene, same renderer), while the truth-posed one does not; the scene check warns for
-// another lighting; a bad transforms.json and a non-synthetic capture are errors that name the
-// field.
+// another lighting; with --graph only the statics the graph's edges use are drawn (relit.json
+// rendered_pairs), enough for `ira capture solve` (both static flow directions cached), which
+// names a pair missing from them; a bad transforms.json and a non-synthetic capture
+// are errors that name the field.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -109,6 +112,52 @@ TEST(CaptureRelightCommand, PosesFromTruthOrTransformsAndErrors) {
       test::runIra("capture relight " + q + "cap' --skin-map-size 64 --views 1 --stride 10 --lighting uncontrolled");
   EXPECT_EQ(wrongScene.exitCode, 0) << wrongScene.output;
   EXPECT_NE(wrongScene.output.find("probably not"), std::string::npos) << wrongScene.output;
+
+  // --graph: only the (pose, key frame) statics the graph's static edges use.
+  test::CommandResult graph = test::runIra("capture graph " + q + "cap' --out " + q + "graph' --full");
+  ASSERT_EQ(graph.exitCode, 0) << graph.output;
+  const nlohmann::json graphJson = readJson(dir / "graph" / "graph.json");
+  std::set<std::pair<int, int>> expected;
+  for (const nlohmann::json& e : graphJson["static_edges"]) {
+    const int frame = e["frame"];
+    expected.insert({int(e["pose_index"]), frame < 3 ? 0 : 5});  // key frames 0 and 5 of frames 0-6
+  }
+  ASSERT_FALSE(expected.empty());
+  test::CommandResult edgesOnly =
+      test::runIra("capture relight " + q + "cap' --skin-map-size 64 --views 1 --graph " + q + "graph'");
+  ASSERT_EQ(edgesOnly.exitCode, 0) << edgesOnly.output;
+  EXPECT_NE(edgesOnly.output.find("(" + std::to_string(expected.size()) + " of them drawn)"), std::string::npos)
+      << edgesOnly.output;
+  const nlohmann::json relitEdges = readJson(dir / "cap" / "static_relit" / "relit.json");
+  std::set<std::pair<int, int>> drawn;
+  for (const nlohmann::json& pair : relitEdges["rendered_pairs"]) drawn.insert({int(pair[0]), int(pair[1])});
+  EXPECT_EQ(drawn, expected);
+
+  // The solve on those statics, with the backward static flows as f_qp (--static-flows both, the
+  // default): it reports the setting and caches both directions; a pair missing from
+  // rendered_pairs is named.
+  test::CommandResult solve = test::runIra("capture solve " + q + "graph' --out " + q + "solve' --views 1 --no-gltf "
+                                           "--outer 2 --tween-outer 1");
+  ASSERT_EQ(solve.exitCode, 0) << solve.output;
+  EXPECT_NE(solve.output.find("dis-variational flows"), std::string::npos) << solve.output;
+  const nlohmann::json report = readJson(dir / "solve" / "report.json");
+  EXPECT_EQ(report["params"]["static_flows"], "both");
+  int forward = 0, backward = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "graph" / "flows" / "relit")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().parent_path().parent_path().filename() != "dis-variational+fb") continue;
+    if (name.size() > 9 && name.substr(name.size() - 9) == "_back.flo") ++backward;
+    else if (entry.path().extension() == ".flo") ++forward;
+  }
+  EXPECT_EQ(forward, int(graphJson["static_edges"].size())) << "one forward flow per static edge (view 1)";
+  EXPECT_EQ(backward, forward);
+  nlohmann::json pruned = relitEdges;
+  pruned["rendered_pairs"].erase(0);
+  ASSERT_TRUE(writeTextAtomic(dir / "cap" / "static_relit" / "relit.json", pruned.dump(1)));
+  test::CommandResult missing = test::runIra("capture solve " + q + "graph' --out " + q + "solve2' --views 1 --no-gltf");
+  EXPECT_NE(missing.exitCode, 0) << missing.output;
+  EXPECT_NE(missing.output.find("relit statics have no image of pose"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("relit.json"), std::string::npos) << missing.output;
 
   // Errors: a bad transforms.json names the field; too few frames; a non-synthetic capture.
   ASSERT_TRUE(writeTextAtomic(dir / "bad.json", R"([{"frame": 0, "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "t": [0, "x", 0]}])"));

@@ -183,6 +183,11 @@ Expected<FlowGraph> buildFlowGraph(const Capture& capture, const GraphBuildParam
       return Error::invalidInput("relit statics do not match the capture (poses, views or frames) or lack the graph view")
           .inFile(relit.folder / "relit.json");
     }
+    if (!relit.renderedPairs.empty()) {
+      return Error::invalidInput("relit statics were drawn only for a graph's static edges (rendered_pairs); building a "
+                                 "graph needs every pose at every key frame (render without --graph)")
+          .inFile(relit.folder / "relit.json");
+    }
     struct Group {
       int pose, key;
       std::vector<int> frames;

@@ -40,6 +40,17 @@ const Affine3f* RelitStatics::keyHead(int frame) const {
   return nullptr;
 }
 
+bool RelitStatics::hasImage(int pose, int frame) const {
+  if (renderedPairs.empty()) return true;
+  return std::binary_search(renderedPairs.begin(), renderedPairs.end(), std::pair<int, int>{pose, keyFrame(frame)});
+}
+
+std::vector<std::pair<int, int>> relitPairsOfGraph(const FlowGraph& graph) {
+  std::vector<std::pair<int, int>> pairs;
+  for (const StaticEdge& e : graph.staticEdges) pairs.push_back({e.pose, e.frame});
+  return pairs;
+}
+
 namespace {
 
 // 64-bit FNV-1a of a text, as 16 hex digits (RelitStatics::contentHash).
@@ -106,6 +117,15 @@ Expected<RelitStatics> renderRelitStatics(render::VulkanContext* ctx, const face
   out.frames = frames;
   out.headSource = !params.headSource.empty() ? params.headSource : given ? "given" : "truth";
   for (int k : frames) out.heads.push_back(heads[std::size_t(k)]);
+  for (const auto& [pose, frame] : params.pairs) {
+    if (pose < 0 || pose >= int(capture.statics.size()) || frame < 0 || frame >= capture.frameCount) {
+      return Error::invalidInput("no static pose " + std::to_string(pose) + " or frame " + std::to_string(frame) +
+                                 " in the capture").atField("pairs");
+    }
+    out.renderedPairs.push_back({pose, out.keyFrame(frame)});
+  }
+  std::sort(out.renderedPairs.begin(), out.renderedPairs.end());
+  out.renderedPairs.erase(std::unique(out.renderedPairs.begin(), out.renderedPairs.end()), out.renderedPairs.end());
   if (out.renderedViews.empty()) {
     for (int v = 0; v < capture.viewCount(); ++v) out.renderedViews.push_back(v);
   }
@@ -117,7 +137,8 @@ Expected<RelitStatics> renderRelitStatics(render::VulkanContext* ctx, const face
   fs::remove(out.folder / "relit.json", ec);
   const face::BlendshapeRig rig(model);
   std::vector<Vec3f> positions;
-  const int total = int(capture.statics.size() * frames.size() * out.renderedViews.size());
+  const int total = int((out.renderedPairs.empty() ? capture.statics.size() * frames.size() : out.renderedPairs.size()) *
+                        out.renderedViews.size());
   int done = 0;
   for (std::size_t s = 0; s < capture.statics.size(); ++s) {
     face::RigPose pose;
@@ -131,6 +152,7 @@ Expected<RelitStatics> renderRelitStatics(render::VulkanContext* ctx, const face
       pose.expressionWeights[std::size_t(k)] = weight;
     }
     for (int k : frames) {
+      if (!out.hasImage(int(s), k)) continue;
       if (cancelRequested()) return Error::cancelled();
       pose.head = heads[std::size_t(k)];
       rig.evaluate(pose, positions);
@@ -169,6 +191,11 @@ Status saveRelitStatics(const RelitStatics& relit) {
   Json rows = Json::array();
   for (const Affine3f& h : relit.heads) rows.push_back(headRow(h));
   root["head_transforms"] = std::move(rows);
+  if (!relit.renderedPairs.empty()) {
+    Json pairs = Json::array();
+    for (const auto& [pose, key] : relit.renderedPairs) pairs.push_back({pose, key});
+    root["rendered_pairs"] = std::move(pairs);
+  }
   return writeTextAtomic(relit.folder / "relit.json", root.dump(1) + "\n");
 }
 
@@ -184,7 +211,7 @@ Expected<RelitStatics> loadRelitStatics(const fs::path& folderOrJson) {
     IRA_TRY(f.checkKeys(root, "", {"version", "frame_stride", "frame_count", "frames", "poses", "views", "rendered_views"}));
   } else {
     IRA_TRY(f.checkKeys(root, "", {"version", "frame_stride", "frame_count", "frames", "poses", "views", "rendered_views",
-                                   "head_source", "head_transforms"}));
+                                   "head_source", "head_transforms", "rendered_pairs"}));
   }
   RelitStatics out;
   out.version = v;
@@ -234,6 +261,21 @@ Expected<RelitStatics> loadRelitStatics(const fs::path& folderOrJson) {
       h.matrix()(Eigen::Index(i / 4), Eigen::Index(i % 4)) = float(m);
     }
     out.heads.push_back(h);
+  }
+  if (const auto it = root.find("rendered_pairs"); it != root.end()) {
+    IRA_TRY(f.array(*it, "rendered_pairs"));
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string field = Fields::index("rendered_pairs", i);
+      IRA_TRY(f.array((*it)[i], field, 2));
+      IRA_TRY_ASSIGN(const int pose, f.integer((*it)[i][0], Fields::index(field, 0), 0));
+      IRA_TRY_ASSIGN(const int key, f.integer((*it)[i][1], Fields::index(field, 1), 0));
+      if (pose >= int(out.poseNames.size())) return f.bad(Fields::index(field, 0), "no such pose");
+      if (std::find(out.frames.begin(), out.frames.end(), key) == out.frames.end()) {
+        return f.bad(Fields::index(field, 1), "not one of frames");
+      }
+      out.renderedPairs.push_back({pose, key});
+    }
+    std::sort(out.renderedPairs.begin(), out.renderedPairs.end());
   }
   return out;
 }

@@ -209,8 +209,23 @@ QuadraticModel buildModel(const SolveInput& input, const SolveGraph& graph, cons
             }
           }
         }
-        // q -> p: the same flow inverted at the projection of y^q, ray in view c of pose p.
-        if (visQ[i] > 1e-4f) {
+        // q -> p: the computed q -> p flow (f_qp) when the edge has one, else the p -> q flow
+        // inverted at the projection of y^q; ray in view c of pose p.
+        if (visQ[i] > 1e-4f && !ev.reverseFlow.empty()) {
+          const Vec2d uq = cam.project(Q.world(i));
+          Vec2d f;
+          if (std::isfinite(uq.x()) && sampleFlow(ev.reverseFlow, uq.x(), uq.y(), f)) {
+            const Vec2d up = uq + f;
+            double w = visQ[i] * sampleConfidence(ev.reverseConfidence, uq.x(), uq.y()) * invC;
+            if (!segmentation.empty()) w *= sampleConfidence(segmentation, up.x(), up.y());
+            if (w > 1e-6) {
+              const Corr c2 = rayModel(cam, up, P, Q.x[i], w, params.corrEpsilon);
+              term.M[i] += c2.F;
+              term.m[i] -= c2.F * c2.f;
+              term.k[i] += c2.f.dot(c2.F * c2.f);
+            }
+          }
+        } else if (visQ[i] > 1e-4f) {
           const Vec2d uq = cam.project(Q.world(i));
           Vec2d f;
           if (std::isfinite(uq.x()) && sampleFlow(ev.flow, uq.x(), uq.y(), f)) {

@@ -13,8 +13,10 @@
 #include "ira/core/check.h"
 #include "ira/core/parallel.h"
 #include "ira/flow/flo_io.h"
+#include "ira/flow/flow_consistency.h"
 #include "ira/flow/flow_confidence.h"
 #include "ira/image/image_io.h"
+#include "ira/image/sampling.h"
 #include "ira/flow/compute_flow.h"
 
 namespace ira::capture {
@@ -68,6 +70,25 @@ ScanView rasterScan(const mesh::Mesh& mesh, const std::vector<Vec3f>& positions,
   return view;
 }
 
+// The reverse of synchronizeFlow (edge_flows.h) for a flow out of the dynamic frame: the pixel p'
+// of the primary camera's time sits at p = p' + offset T(p') in this camera's frame, so
+// B_sync(p') = offset T(p') + B(p).
+image::Image synchronizeReverseFlow(const image::Image& flow, const image::Image& temporal, double offsetFrames) {
+  image::Image out = flow;
+  if (offsetFrames == 0.0) return out;
+  for (int y = 0; y < flow.height(); ++y) {
+    for (int x = 0; x < flow.width(); ++x) {
+      float t[2] = {0, 0}, b[2] = {0, 0};
+      image::sample(temporal, x + 0.5f, y + 0.5f, t, image::Interpolation::kBilinear, image::BorderMode::kClamp);
+      const float dx = float(offsetFrames) * t[0], dy = float(offsetFrames) * t[1];
+      image::sample(flow, x + 0.5f + dx, y + 0.5f + dy, b, image::Interpolation::kBilinear, image::BorderMode::kClamp);
+      out.at(x, y, 0) = dx + b[0];
+      out.at(x, y, 1) = dy + b[1];
+    }
+  }
+  return out;
+}
+
 // Section 6: the static edges' flows from the relit, posed static of each frame's key frame (see
 // SolveLoadOptions::relitStatics). Every used view needs relit images (an edge has one source pose
 // for all its views). The source pose is the head transform relit.json (version 2) records for
@@ -90,8 +111,13 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
   // The cache is keyed by the relit.json text: a re-render with other heads, views or stride gets
   // a fresh folder instead of reusing flows from the old images.
   const fs::path cacheRoot = options.relitCacheDir.empty() ? graphDir / "flows" / "relit" : options.relitCacheDir;
-  const fs::path cache = cacheRoot / relit.contentHash;
-  const EdgeFlowParams flowParams;
+  using Directions = SolveLoadOptions::StaticFlowDirections;
+  const bool consistency = options.staticFlowDirections != Directions::kForward;
+  const bool bothWays = options.staticFlowDirections == Directions::kBoth;
+  const fs::path cache = cacheRoot / relit.contentHash /
+                         (std::string(flow::flowMethodName(options.staticFlow)) + (consistency ? "+fb" : ""));
+  EdgeFlowParams flowParams;
+  flowParams.flow.backend.method = options.staticFlow;
   for (SolveEdge& edge : in.statics) {
     const int key = relit.keyFrame(edge.q);
     Affine3f head;
@@ -101,6 +127,12 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
       head = truthHeads[std::size_t(key)];
     } else {
       return Error::invalidInput("relit statics have no head transform for key frame " + std::to_string(key)).inFile(relitJson);
+    }
+    if (!relit.hasImage(edge.p, edge.q)) {
+      return Error::invalidInput("relit statics have no image of pose '" + in.graph.poseNames[std::size_t(edge.p)] +
+                                 "' for key frame " + std::to_string(key) +
+                                 " (rendered for another graph's edges: re-render with `ira capture relight --graph`)")
+          .inFile(relitJson);
     }
     edge.posedSource = true;
     edge.sourceR = head.linear().cast<double>();
@@ -123,20 +155,46 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
       for (SolveEdge& edge : in.statics) {
         const std::string stem = "static_" + in.graph.poseNames[std::size_t(edge.p)] + "_" + frameName(edge.q);
         const fs::path file = dir / (stem + ".flo"), confFile = dir / (stem + "_conf.exr");
+        const fs::path backFile = dir / (stem + "_back.flo"), backConfFile = dir / (stem + "_back_conf.exr");
         SolveEdgeView& ev = edge.views[k];
         IRA_TRY_ASSIGN(const image::Image frame, video.frame(edge.q));
         IRA_TRY_ASSIGN(const image::Image source, image::loadImage(relit.image(edge.p, view, edge.q)));
-        if (fs::exists(file, ec) && fs::exists(confFile, ec)) {
+        const bool cached = fs::exists(file, ec) && fs::exists(confFile, ec) &&
+                            (!consistency || (fs::exists(backFile, ec) && fs::exists(backConfFile, ec)));
+        if (cached) {
           IRA_TRY_ASSIGN(ev.flow, flow::readFlo(file));
           IRA_TRY_ASSIGN(ev.confidence, loadConfidence(confFile));
+          if (bothWays) {
+            IRA_TRY_ASSIGN(ev.reverseFlow, flow::readFlo(backFile));
+            IRA_TRY_ASSIGN(ev.reverseConfidence, loadConfidence(backConfFile));
+          }
           continue;
         }
+        const bool synchronise = offset != 0.0 && std::size_t(edge.q) < in.temporal.size() + 1 && !in.temporal.empty();
+        const int t = std::min(edge.q, int(in.temporal.size()) - 1);
         IRA_TRY_ASSIGN(image::Image f, flow::computeFlow(source, frame, flowParams.flow));
-        if (offset != 0.0 && std::size_t(edge.q) < in.temporal.size() + 1 && !in.temporal.empty()) {
-          const int t = std::min(edge.q, int(in.temporal.size()) - 1);
-          f = synchronizeFlow(f, in.temporal[std::size_t(t)].views[k].flow, offset);
-        }
+        if (synchronise) f = synchronizeFlow(f, in.temporal[std::size_t(t)].views[k].flow, offset);
         ev.confidence = flow::nccConfidence(source, frame, f, flowParams.confidence);
+        if (consistency) {
+          // Frame -> static, synchronised by the inverse rule (the frame's pixel moves first).
+          IRA_TRY_ASSIGN(image::Image back, flow::computeFlow(frame, source, flowParams.flow));
+          if (synchronise) back = synchronizeReverseFlow(back, in.temporal[std::size_t(t)].views[k].flow, offset);
+          image::Image backConfidence = flow::nccConfidence(frame, source, back, flowParams.confidence);
+          const flow::ConsistencyResult forward = flow::forwardBackwardConsistency(f, back);
+          const flow::ConsistencyResult backward = flow::forwardBackwardConsistency(back, f);
+          for (int y = 0; y < ev.confidence.height(); ++y) {
+            for (int x = 0; x < ev.confidence.width(); ++x) {
+              ev.confidence.at(x, y) *= forward.soft.at(x, y);
+              backConfidence.at(x, y) *= backward.soft.at(x, y);
+            }
+          }
+          IRA_TRY(flow::writeFlo(backFile, back));
+          IRA_TRY(image::saveImage(backConfFile, backConfidence));
+          if (bothWays) {
+            ev.reverseFlow = std::move(back);
+            ev.reverseConfidence = std::move(backConfidence);
+          }
+        }
         ev.flow = std::move(f);
         IRA_TRY(flow::writeFlo(file, ev.flow));
         IRA_TRY(image::saveImage(confFile, ev.confidence));

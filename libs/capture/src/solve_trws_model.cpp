@@ -57,6 +57,11 @@ CorrDirection buildCorrDirection(const SolveInput& input, const std::vector<Solv
         if (!flowAt(ev.flow, us, f)) continue;
         ut = us + f;
         conf = confidenceAt(ev.confidence, us);
+      } else if (!ev.reverseFlow.empty()) {
+        // A computed q -> p flow (f_qp).
+        if (!flowAt(ev.reverseFlow, us, f)) continue;
+        ut = us + f;
+        conf = confidenceAt(ev.reverseConfidence, us);
       } else {
         // The flow runs p -> q: find u_p with u_p + f(u_p) = u_q (the source here is q).
         if (!flowAt(ev.flow, us, f)) continue;

@@ -70,6 +70,9 @@ cv::Ptr<cv::DenseOpticalFlow> makeFlow(const FlowParams& params) {
       dis->setVariationalRefinementAlpha(params.disVariationalAlpha);
       dis->setVariationalRefinementDelta(params.disVariationalDelta);
       dis->setVariationalRefinementGamma(params.disVariationalGamma);
+      if (params.disPatchSize > 0) dis->setPatchSize(params.disPatchSize);
+      if (params.disPatchStride > 0) dis->setPatchStride(params.disPatchStride);
+      if (params.disGradientIterations > 0) dis->setGradientDescentIterations(params.disGradientIterations);
       return dis;
     }
     case FlowMethod::kDeepFlow:

@@ -24,6 +24,9 @@
 //                              "head_transforms": [[m00, m01, m02, m03, m10, ..., m23], ...]}
 //        head_transforms: one row per entry of "frames", the 3 x 4 row-major head -> world
 //        transform (cm) the statics of that key frame were drawn with (ground_truth.h layout).
+//        Optional "rendered_pairs": [[pose index, key frame], ...]: only these statics were drawn
+//        (RelitStaticsParams::pairs, e.g. those a graph's static edges use); absent = every pose
+//        at every key frame.
 //        Version 1 files (no head_source / head_transforms) still load: they were drawn with the
 //        truth's heads (RelitStatics::heads empty).
 //   static_relit/<pose>/<cam>_<frame, 5 digits>.png
@@ -32,9 +35,11 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ira/capture/capture_folder.h"
+#include "ira/capture/flow_graph.h"
 #include "ira/capture/ground_truth.h"
 #include "ira/capture/synthetic_capture.h"
 #include "ira/core/error.h"
@@ -57,6 +62,8 @@ struct RelitStatics {
   // Version 2: the head -> world transform (cm) each key frame was drawn with, heads[i] for
   // frames[i]. Empty for a version-1 file (drawn with the truth's heads).
   std::vector<Affine3f> heads;
+  // (pose index, key frame) of each static drawn when only some were (sorted); empty = all.
+  std::vector<std::pair<int, int>> renderedPairs;
   // 16 hex digits, 64-bit FNV-1a of the relit.json text read (empty for one not read from a
   // file): names the flow caches made from these images, so a re-render gets fresh caches.
   std::string contentHash;
@@ -69,6 +76,8 @@ struct RelitStatics {
   // The head transform the statics of keyFrame(frame) were drawn with, or nullptr for a version-1
   // file (then the truth's head of that key frame) or a key frame not in `frames`.
   const Affine3f* keyHead(int frame) const;
+  // True when pose `pose` was drawn for keyFrame(frame) (always, unless renderedPairs is set).
+  bool hasImage(int pose, int frame) const;
 };
 
 struct RelitStaticsParams {
@@ -79,10 +88,16 @@ struct RelitStaticsParams {
   // solve's transforms.json). Empty = the truth's heads (truth.head).
   std::vector<Affine3f> heads;
   std::string headSource;  // recorded in relit.json "head_source"; empty = "truth" / "given"
+  // Only these (pose index, dynamic frame) statics, each drawn at the frame's key frame (e.g. the
+  // static edges of a flow graph: relitPairsOfGraph); empty = every pose at every key frame.
+  std::vector<std::pair<int, int>> pairs;
 };
 
+// The (pose index, frame) pairs of graph's static edges, for RelitStaticsParams::pairs.
+std::vector<std::pair<int, int>> relitPairsOfGraph(const FlowGraph& graph);
+
 // Renders every static pose of `capture` at every frameStride-th frame (key frames 0, stride,
-// ...) with params.heads of that frame (or truth.head when params.heads is empty), under
+// ...; only params.pairs' when given) with params.heads of that frame (or truth.head when params.heads is empty), under
 // captureParams.lighting with captureParams.renderer, skinMapSize and seed (pass the parameters
 // the capture was made with: the scene must be the same), and writes the files above (relit.json
 // is removed first and written last, so an interrupted render leaves no relit.json). ctx may be

@@ -22,6 +22,7 @@
 #include "ira/core/error.h"
 #include "ira/core/math.h"
 #include "ira/face/face_model.h"
+#include "ira/flow/flow_method.h"
 #include "ira/image/image.h"
 
 namespace ira::capture {
@@ -37,8 +38,12 @@ struct SolvePoseId {
 // the image of pose p to the image of pose q, and its confidence (1 channel, [0, 1]). Empty images
 // = this view has no flow for the edge.
 struct SolveEdgeView {
-  image::Image flow;
-  image::Image confidence;
+  image::Image flow;        // p -> q, pixels of p's image (flow_field.h)
+  image::Image confidence;  // tau_pq of (4), p's image
+  // Optional q -> p flow and its confidence (q's image). When present, E_corr^qp of (2) uses it
+  // (the notes' f_qp); else the p -> q flow inverted at the projection of y^q.
+  image::Image reverseFlow;
+  image::Image reverseConfidence;
 };
 
 // The rasterised surface of a static scan in one view (notes 656: "a set of precomputed rasterized
@@ -103,15 +108,30 @@ struct SolveLoadOptions {
   bool scans = true;           // rasterise the scan surfaces (needs ground truth static positions)
   // Section 6 (notes 683-689): when the capture has relit, posed statics (<capture>/static_relit,
   // relit_statics.h), the static edges' flows are computed from the relit static of the frame's
-  // key frame (DIS variational, full resolution, NCC confidence, synchronised as edge_flows.h) in
+  // key frame (method staticFlow below, full resolution, NCC confidence, synchronised as edge_flows.h) in
   // every used view (an error if one has no relit images), and the edge records the head pose the
   // static was drawn with: the key frame's transform in relit.json (version 2: the truth's or a
   // solve's estimate, whatever renderRelitStatics drew with), for a version-1 relit.json the
   // truth's head of the key frame. Flows are cached under <relitCacheDir>/<16 hex digits of a
-  // hash of relit.json>/<cam>/ (a file present is read, not recomputed; a re-render changes the
-  // hash, so flows of other relit images are never reused).
+  // hash of relit.json>/<method name>[+fb]/<cam>/ (a file present is read, not recomputed; a re-render
+  // changes the hash, so flows of other relit images are never reused).
   bool relitStatics = true;
   std::filesystem::path relitCacheDir;  // flows cache root; empty = <graphDir>/flows/relit
+  // The flow method of those relit static-to-frame flows (notes 563: the paper gives these flows
+  // "a larger search window" than the temporal ones; notes 767: any better flow improves the
+  // tracking). Measured by bench/capture/static_flow_bench.cpp.
+  flow::FlowMethod staticFlow = flow::FlowMethod::kDisVariational;
+  // Directions of those relit static flows (fifth pass in docs/capture-solve.md):
+  //   kForward: static -> frame only; E_corr^qp inverts it (the first four passes).
+  //   kChecked: also frame -> static (same method); the NCC confidence of the forward flow is
+  //     multiplied by the soft forward-backward consistency (flow_consistency.h; Sundaram et al.
+  //     2010): flows the reverse one contradicts (occlusions, regions the static does not share)
+  //     lose their weight in (4).
+  //   kBoth (default): as kChecked, and the backward flow (its confidence: NCC times the same
+  //     consistency) is SolveEdgeView::reverseFlow, the notes' f_qp of E_corr^qp.
+  // Cache folder <method> for kForward, <method>+fb otherwise.
+  enum class StaticFlowDirections { kForward, kChecked, kBoth };
+  StaticFlowDirections staticFlowDirections = StaticFlowDirections::kBoth;
 };
 
 // Reads <graphDir>/graph.json, the capture it names, the full-resolution flows under

@@ -43,6 +43,12 @@ struct FlowParams {
   // half, ...); the variational refinement still runs at every scale down to it and the result is
   // upsampled. 0 is the "finest scale 0"; 1 is about 3x faster (correspond preview mode).
   int disFinestScale = 0;
+  // kDisVariational: DIS patch size and stride (pixels); 0 = the medium preset's (OpenCV's
+  // DISOpticalFlow::getPatchSize / getPatchStride report them).
+  int disPatchSize = 0;
+  int disPatchStride = 0;
+  // kDisVariational: gradient-descent iterations per patch; 0 = the preset's.
+  int disGradientIterations = 0;
   // Before the 8-bit conversion: false = values are taken as display-range [0, 1] (clamped);
   // true = both images are jointly stretched so their common [min, max] maps to [0, 1] (for EXR
   // data in other ranges).
