@@ -44,10 +44,7 @@ struct FacsGraphs {
 };
 
 // Own folder: ctest runs each test of this binary as its own process, in parallel.
-fs::path captureDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return ira::test::outputDir("capture") / ("facs_capture_" + (info ? std::string(info->name()) : std::string("none")));
-}
+fs::path captureDir() { return ira::test::scratchDir() / "facs_capture"; }
 
 const FacsGraphs& graphs() {
   static const FacsGraphs data = [] {

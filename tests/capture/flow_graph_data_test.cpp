@@ -44,8 +44,10 @@ struct SpeechCapture {
 };
 
 // ctest runs each test of this binary as its own process, in parallel: every test renders and
-// caches into its own folder (outputDir("capture") / "speech_capture_<test>").
+// caches into its own scratch folder (removed when the test passes: 0.3 GB each). With
+// IRA_CAPTURE_REUSE set, outputDir("capture") / "speech_capture_<test>" instead, kept for reuse.
 fs::path speechCaptureDir() {
+  if (std::getenv("IRA_CAPTURE_REUSE") == nullptr) return ira::test::scratchDir() / "speech_capture";
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   return ira::test::outputDir("capture") / ("speech_capture_" + (info ? std::string(info->name()) : std::string("none")));
 }

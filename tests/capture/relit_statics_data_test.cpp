@@ -10,6 +10,7 @@
 
 #include "../face/ict_kit.h"
 #include "ira/capture/capture_frames.h"
+#include "ira/capture/flow_graph.h"
 #include "ira/capture/ground_truth.h"
 #include "ira/capture/part_mesh.h"
 #include "ira/capture/relit_statics.h"
@@ -134,7 +135,48 @@ TEST(RelitStatics, PosedRelitStaticsGiveBetterStaticDynamicFlowsInAnUncontrolled
               posed.ncc / posed.pairs, posed.pixels);
   EXPECT_LT(posed.epe, 0.8 * rest.epe);
   EXPECT_GT(posed.ncc, rest.ncc);
+}
 
+// A graph is built from relit statics only when every pose is drawn at every key frame: a set
+// drawn for one graph's static edges (RelitStaticsParams::pairs, relit.json rendered_pairs) is
+// refused with the file named, the complete set builds (tiny capture: 1 view, 96 x 54, 7 frames).
+TEST(RelitStatics, GraphBuildNeedsEveryPoseAtEveryKeyFrame) {
+  auto perf = face::readPerformanceCsv(ira::test::dataPath("performances/speech_8s.csv"));
+  ASSERT_TRUE(perf);
+  SyntheticCaptureParams params;
+  params.views = 1;
+  params.width = 96;
+  params.height = 54;
+  params.firstFrame = 100;
+  params.frameCount = 7;
+  params.renderer = CaptureRenderer::kCpu;
+  params.skinMapSize = 64;
+  params.video = false;
+  const face::FaceModel& kit = face::ictKit();
+  auto made = makeSyntheticCapture(nullptr, kit, *perf, ira::test::scratchDir() / "tiny", params);
+  ASSERT_TRUE(made) << made.error().message();
+  const Capture& capture = made->capture;
+  auto truth = loadGroundTruth(capture.groundTruth);
+  ASSERT_TRUE(truth);
+  GraphBuildParams build;
+  build.minHeight = 0;
+  build.scale = 1.0f;
+  build.relitStatics = capture.folder / "static_relit";
+
+  RelitStaticsParams some;
+  some.pairs = {{0, 0}, {1, 5}};
+  auto partial = renderRelitStatics(nullptr, kit, capture, *truth, params, some);
+  ASSERT_TRUE(partial) << partial.error().message();
+  auto refused = buildFlowGraph(capture, build);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message().find("rendered_pairs"), std::string::npos) << refused.error().message();
+  EXPECT_NE(refused.error().message().find("relit.json"), std::string::npos) << refused.error().message();
+
+  auto every = renderRelitStatics(nullptr, kit, capture, *truth, params);
+  ASSERT_TRUE(every) << every.error().message();
+  auto graph = buildFlowGraph(capture, build);
+  ASSERT_TRUE(graph) << graph.error().message();
+  EXPECT_FALSE(graph->staticEdges.empty());
 }
 
 }  // namespace

@@ -2,10 +2,57 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <system_error>
+#include <vector>
 
 namespace ira::test {
 namespace fs = std::filesystem;
+
+namespace {
+
+// Removes the scratch folders of passed tests when the test program ends, so that a whole ctest
+// run (one process per test) holds at most the failed tests' scratch on disk: CI machines can be
+// short of disk. At the program's end rather than the test's, because a test binary run by hand
+// runs many tests in one process and a fixture may keep using the folder of the test that first
+// filled its cache. A failed test's folder stays for inspection; IRA_KEEP_SCRATCH=1 keeps all.
+class ScratchCleaner final : public ::testing::EmptyTestEventListener {
+ public:
+  void onScratch(const fs::path& dir) { current_ = dir; }
+
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    if (!current_.empty()) (info.result()->Passed() ? passed_ : failed_).push_back(current_);
+    current_.clear();
+  }
+
+  void OnTestProgramEnd(const ::testing::UnitTest&) override {
+    if (const char* keep = std::getenv("IRA_KEEP_SCRATCH"); keep != nullptr && *keep == '1') return;
+    for (const fs::path& dir : passed_) {
+      if (std::find(failed_.begin(), failed_.end(), dir) != failed_.end()) continue;
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  }
+
+ private:
+  fs::path current_;
+  std::vector<fs::path> passed_, failed_;
+};
+
+// Registered before main() (gtest owns it afterwards): this file is linked into every test
+// binary that calls scratchDir().
+ScratchCleaner& scratchCleaner() {
+  static ScratchCleaner* cleaner = [] {
+    auto* c = new ScratchCleaner;
+    ::testing::UnitTest::GetInstance()->listeners().Append(c);
+    return c;
+  }();
+  return *cleaner;
+}
+[[maybe_unused]] const bool kScratchCleanerRegistered = (scratchCleaner(), true);
+
+}  // namespace
 
 fs::path dataDir() {
   if (const char* env = std::getenv("IRA_DATA"); env != nullptr && *env != '\0') return env;
@@ -38,6 +85,7 @@ fs::path scratchDir() {
   fs::path dir = fs::path(IRA_TEST_OUTPUT_DIR) / "scratch" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
+  scratchCleaner().onScratch(dir);
   return dir;
 }
 

@@ -20,7 +20,8 @@ std::filesystem::path outputDir(std::string_view group);
 // The source tree's root (for files committed beside the tests, e.g. tests/mesh/corpus).
 std::filesystem::path sourceDir();
 
-// A fresh empty scratch folder for one test: test-output/scratch/<suite>.<test>/.
+// A fresh empty scratch folder for one test: test-output/scratch/<suite>.<test>/. Removed when the
+// test program ends if the test passed (kept when it failed, or always with IRA_KEEP_SCRATCH=1).
 std::filesystem::path scratchDir();
 
 }  // namespace ira::test

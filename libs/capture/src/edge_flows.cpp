@@ -1,5 +1,6 @@
 #include "ira/capture/edge_flows.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -30,6 +31,39 @@ image::Image synchronizeFlow(const image::Image& flow, const image::Image& tempo
       image::sample(temporal, x + 0.5f + u, y + 0.5f + v, t, image::Interpolation::kBilinear, image::BorderMode::kClamp);
       out.at(x, y, 0) = float(u - offsetFrames * t[0]);
       out.at(x, y, 1) = float(v - offsetFrames * t[1]);
+    }
+  }
+  return out;
+}
+
+image::Image synchronizeReverseFlow(const image::Image& flow, const image::Image& temporal, double offsetFrames) {
+  IRA_CHECK(flow::isFlowField(flow) && flow::isFlowField(temporal), "synchronizeReverseFlow: flow fields");
+  image::Image out = flow;
+  if (offsetFrames == 0.0) return out;
+  const int w = flow.width(), h = flow.height();
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      float t[2] = {0, 0};
+      image::sample(temporal, x + 0.5f, y + 0.5f, t, image::Interpolation::kBilinear, image::BorderMode::kClamp);
+      const float dx = float(offsetFrames) * t[0], dy = float(offsetFrames) * t[1];
+      // Bilinear B at (x + dx, y + dy), clamped to the image, unknown when any tap is.
+      const float fx = std::clamp(float(x) + dx, 0.0f, float(w - 1)), fy = std::clamp(float(y) + dy, 0.0f, float(h - 1));
+      const int x0 = int(fx), y0 = int(fy), x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
+      const float ax = fx - float(x0), ay = fy - float(y0);
+      const int xs[2] = {x0, x1}, ys[2] = {y0, y1};
+      const float wx[2] = {1 - ax, ax}, wy[2] = {1 - ay, ay};
+      float b[2] = {0, 0};
+      bool known = true;
+      for (int j = 0; j < 2 && known; ++j) {
+        for (int i = 0; i < 2 && known; ++i) {
+          const float u = flow.at(xs[i], ys[j], 0), v = flow.at(xs[i], ys[j], 1);
+          known = !flow::isUnknownFlow(u, v);
+          b[0] += wx[i] * wy[j] * u;
+          b[1] += wx[i] * wy[j] * v;
+        }
+      }
+      out.at(x, y, 0) = known ? dx + b[0] : flow::kUnknownFlowValue;
+      out.at(x, y, 1) = known ? dy + b[1] : flow::kUnknownFlowValue;
     }
   }
   return out;

@@ -70,25 +70,6 @@ ScanView rasterScan(const mesh::Mesh& mesh, const std::vector<Vec3f>& positions,
   return view;
 }
 
-// The reverse of synchronizeFlow (edge_flows.h) for a flow out of the dynamic frame: the pixel p'
-// of the primary camera's time sits at p = p' + offset T(p') in this camera's frame, so
-// B_sync(p') = offset T(p') + B(p).
-image::Image synchronizeReverseFlow(const image::Image& flow, const image::Image& temporal, double offsetFrames) {
-  image::Image out = flow;
-  if (offsetFrames == 0.0) return out;
-  for (int y = 0; y < flow.height(); ++y) {
-    for (int x = 0; x < flow.width(); ++x) {
-      float t[2] = {0, 0}, b[2] = {0, 0};
-      image::sample(temporal, x + 0.5f, y + 0.5f, t, image::Interpolation::kBilinear, image::BorderMode::kClamp);
-      const float dx = float(offsetFrames) * t[0], dy = float(offsetFrames) * t[1];
-      image::sample(flow, x + 0.5f + dx, y + 0.5f + dy, b, image::Interpolation::kBilinear, image::BorderMode::kClamp);
-      out.at(x, y, 0) = dx + b[0];
-      out.at(x, y, 1) = dy + b[1];
-    }
-  }
-  return out;
-}
-
 // Section 6: the static edges' flows from the relit, posed static of each frame's key frame (see
 // SolveLoadOptions::relitStatics). Every used view needs relit images (an edge has one source pose
 // for all its views). The source pose is the head transform relit.json (version 2) records for

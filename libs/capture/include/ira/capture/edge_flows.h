@@ -49,4 +49,11 @@ Expected<EdgeFlowStats> computeEdgeFlows(const Capture& capture, const FlowGraph
 // flow fields; temporal may have another size than flow only if it is the dynamic image's.
 image::Image synchronizeFlow(const image::Image& flow, const image::Image& temporal, double offsetFrames);
 
+// The reverse rule, for a flow B out of the late camera's dynamic image (frame -> static): the
+// point at p' at the primary time sits at p = p' + d T(p') in this camera's image, so
+//   B_sync(p') = d T(p') + B(p' + d T(p'))   (B bilinear; unknown where a tap of B is unknown).
+// synchronizeFlow(F) and synchronizeReverseFlow(B) of a mutually inverse pair stay inverse to
+// first order in d. Contract: flow and temporal are flow fields of the dynamic image's size.
+image::Image synchronizeReverseFlow(const image::Image& flow, const image::Image& temporal, double offsetFrames);
+
 }  // namespace ira::capture
