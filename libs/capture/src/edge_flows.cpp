@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "ira/capture/capture_frames.h"
+#include "ira/capture/solve_energy.h"
 #include "ira/core/cancel.h"
 #include "ira/core/check.h"
 #include "ira/core/parallel.h"
@@ -46,24 +47,13 @@ image::Image synchronizeReverseFlow(const image::Image& flow, const image::Image
       float t[2] = {0, 0};
       image::sample(temporal, x + 0.5f, y + 0.5f, t, image::Interpolation::kBilinear, image::BorderMode::kClamp);
       const float dx = float(offsetFrames) * t[0], dy = float(offsetFrames) * t[1];
-      // Bilinear B at (x + dx, y + dy), clamped to the image, unknown when any tap is.
-      const float fx = std::clamp(float(x) + dx, 0.0f, float(w - 1)), fy = std::clamp(float(y) + dy, 0.0f, float(h - 1));
-      const int x0 = int(fx), y0 = int(fy), x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
-      const float ax = fx - float(x0), ay = fy - float(y0);
-      const int xs[2] = {x0, x1}, ys[2] = {y0, y1};
-      const float wx[2] = {1 - ax, ax}, wy[2] = {1 - ay, ay};
-      float b[2] = {0, 0};
-      bool known = true;
-      for (int j = 0; j < 2 && known; ++j) {
-        for (int i = 0; i < 2 && known; ++i) {
-          const float u = flow.at(xs[i], ys[j], 0), v = flow.at(xs[i], ys[j], 1);
-          known = !flow::isUnknownFlow(u, v);
-          b[0] += wx[i] * wy[j] * u;
-          b[1] += wx[i] * wy[j] * v;
-        }
-      }
-      out.at(x, y, 0) = known ? dx + b[0] : flow::kUnknownFlowValue;
-      out.at(x, y, 1) = known ? dy + b[1] : flow::kUnknownFlowValue;
+      // B at (x + dx, y + dy), clamped to the image; unknown when any bilinear tap is.
+      const float px = std::clamp(float(x) + dx, 0.0f, float(w - 1)) + 0.5f;
+      const float py = std::clamp(float(y) + dy, 0.0f, float(h - 1)) + 0.5f;
+      Vec2f b;
+      const bool known = sampleKnownFlow(flow, px, py, b);
+      out.at(x, y, 0) = known ? dx + b.x() : flow::kUnknownFlowValue;
+      out.at(x, y, 1) = known ? dy + b.y() : flow::kUnknownFlowValue;
     }
   }
   return out;
