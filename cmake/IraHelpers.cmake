@@ -30,8 +30,12 @@ endfunction()
 # tests/<module>/*_test.cpp (not *_data_test.cpp) -> ira_<module>_tests, label `unit`.
 # tests/<module>/*_data_test.cpp -> ira_<module>_data_tests, label `data`.
 # Test names are prefixed "<module>/", so `ctest -R ^mesh/` runs one module.
+# DATA_GROUPS <name>=<gtest filter> ...: the data tests matching the filter run as one ctest test
+# "<module>/<name>" (one process), for tests that share an expensive static fixture (a rendered
+# capture): ctest runs every other test as its own process, which would rebuild the fixture once
+# per test.
 function(ira_add_test module)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPS;DATA_GROUPS" ${ARGN})
   file(GLOB all CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
   set(unit_sources)
   set(data_sources)
@@ -56,10 +60,29 @@ function(ira_add_test module)
     add_executable(${target} ${sources})
     target_link_libraries(${target} PRIVATE ${ARG_DEPS} ira_test_support GTest::gtest GTest::gmock
                                             ira_build_flags)
+    set(grouped "")
+    if(kind STREQUAL "data")
+      foreach(group IN LISTS ARG_DATA_GROUPS)
+        string(REGEX MATCH "^([^=]+)=(.+)$" matched "${group}")
+        if(NOT matched)
+          message(FATAL_ERROR "ira_add_test(${module}): DATA_GROUPS entry '${group}' is not <name>=<gtest filter>")
+        endif()
+        add_test(NAME "${module}/${CMAKE_MATCH_1}" COMMAND ${target} "--gtest_filter=${CMAKE_MATCH_2}"
+                 WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+        set_tests_properties("${module}/${CMAKE_MATCH_1}" PROPERTIES LABELS data)
+        string(APPEND grouped ":${CMAKE_MATCH_2}")
+      endforeach()
+    endif()
+    set(filter "")
+    if(grouped)
+      string(SUBSTRING "${grouped}" 1 -1 grouped)
+      set(filter TEST_FILTER "-${grouped}")
+    endif()
     gtest_discover_tests(${target}
       WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
       TEST_PREFIX "${module}/"
       PROPERTIES LABELS ${kind}
-      DISCOVERY_TIMEOUT 60)
+      DISCOVERY_TIMEOUT 60
+      ${filter})
   endforeach()
 endfunction()

@@ -17,7 +17,9 @@
 // variational refinement), patch=, stride=, gd= (DIS patches), up=K (flow computed on both images
 // resized K times, then resized back and scaled by 1/K), fb=1 (the NCC confidence times the soft
 // forward-backward consistency of flow_consistency.h, the backward flow computed the same way),
-// e.g. "dis-variational;patch=8;stride=3". --edges N takes every k-th static edge so that about N are measured.
+// head=1 (the flow over the view's head region only, head_region.h, as the solve computes them
+// by default since the seventh pass), e.g. "dis-variational;patch=8;stride=3".
+// --edges N takes every k-th static edge so that about N are measured.
 // --images DIR writes, per measured edge, view and method, the endpoint error as a grey PNG
 // (white = 2 px or more, black = 0 or unknown) next to the relit static and the frame.
 #include <algorithm>
@@ -32,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ira/capture/capture_frames.h"
+#include "ira/capture/head_region.h"
 #include "ira/capture/part_mesh.h"
 #include "ira/capture/relit_statics.h"
 #include "ira/capture/surface_raster.h"
@@ -42,6 +45,7 @@
 #include "ira/flow/flow_confidence.h"
 #include "ira/flow/flow_consistency.h"
 #include "ira/flow/flow_field.h"
+#include "ira/image/crop.h"
 #include "ira/image/image_io.h"
 #include "ira/image/resize.h"
 
@@ -117,6 +121,7 @@ struct MethodSpec {
   bool iraFromDis = false;
   int upsample = 1;
   bool forwardBackward = false;  // fb=1: confidence times the soft forward-backward consistency
+  bool headRegion = false;       // head=1: over the view's head region only (head_region.h)
 };
 
 Expected<MethodSpec> parseMethod(const std::string& text) {
@@ -147,18 +152,27 @@ Expected<MethodSpec> parseMethod(const std::string& text) {
     else if (key == "gd") b.disGradientIterations = int(v);
     else if (key == "up") spec.upsample = std::max(1, int(v));
     else if (key == "fb") spec.forwardBackward = v != 0;
+    else if (key == "head") spec.headRegion = v != 0;
     else return Error::invalidInput("unknown setting '" + key + "'").atField(text);
   }
   return spec;
 }
 
-Expected<image::Image> runMethod(const MethodSpec& spec, const image::Image& a, const image::Image& b) {
+// The flow a -> b by spec, over `region` when spec.headRegion (unknown outside).
+Expected<image::Image> runMethod(const MethodSpec& spec, const image::Image& a, const image::Image& b,
+                                 const image::PixelRect& region) {
+  if (spec.headRegion) {
+    MethodSpec inner = spec;
+    inner.headRegion = false;
+    IRA_TRY_ASSIGN(const image::Image pa, runMethod(inner, image::crop(a, region), image::crop(b, region), region));
+    return image::uncrop(pa, region, a.width(), a.height(), flow::kUnknownFlowValue);
+  }
   if (spec.upsample > 1) {
     MethodSpec inner = spec;
     inner.upsample = 1;
     const int k = spec.upsample;
     IRA_TRY_ASSIGN(image::Image f, runMethod(inner, image::resize(a, a.width() * k, a.height() * k),
-                                             image::resize(b, b.width() * k, b.height() * k)));
+                                             image::resize(b, b.width() * k, b.height() * k), region));
     image::Image out = image::resize(f, a.width(), a.height());
     float* v = out.data();
     for (std::size_t i = 0; i < std::size_t(out.width()) * out.height() * out.channels(); ++i) v[i] /= float(k);
@@ -220,6 +234,7 @@ int main(int argc, char** argv) {
   if (!model) return fail(model.error());
   SolveLoadOptions lo;
   lo.views = views;
+  lo.computeRelitFlows = methods.find("graph") != std::string::npos;  // the other methods run here
   auto input = loadSolveInput(graphDir, *model, lo);
   if (!input) return fail(input.error());
   if (input->statics.empty() || !input->statics.front().posedSource) {
@@ -291,12 +306,14 @@ int main(int argc, char** argv) {
           auto spec = parseMethod(name);
           if (!spec) return fail(spec.error());
           const Timer timer;
-          auto f = runMethod(*spec, *source, *dynamic);
+          const image::PixelRect region =
+              headRegion(input->mesh.artist, edge.sourceR, edge.sourceT, input->cameras[k]);
+          auto f = runMethod(*spec, *source, *dynamic, region);
           if (!f) return fail(f.error());
           const double seconds = timer.seconds();
           image::Image confidence = flow::nccConfidence(*source, *dynamic, *f, confidenceParams);
           if (spec->forwardBackward) {
-            auto back = runMethod(*spec, *dynamic, *source);
+            auto back = runMethod(*spec, *dynamic, *source, region);
             if (!back) return fail(back.error());
             const flow::ConsistencyResult fb = flow::forwardBackwardConsistency(*f, *back);
             for (int y = 0; y < confidence.height(); ++y) {

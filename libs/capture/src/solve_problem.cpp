@@ -14,6 +14,7 @@
 #include "ira/core/parallel.h"
 #include "ira/flow/flo_io.h"
 #include "ira/flow/flow_consistency.h"
+#include "ira/flow/flow_in_rect.h"
 #include "ira/flow/flow_confidence.h"
 #include "ira/image/image_io.h"
 #include "ira/image/sampling.h"
@@ -96,7 +97,8 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
   const bool consistency = options.staticFlowDirections != Directions::kForward;
   const bool bothWays = options.staticFlowDirections == Directions::kBoth;
   const fs::path cache = cacheRoot / relit.contentHash /
-                         (std::string(flow::flowMethodName(options.staticFlow)) + (consistency ? "+fb" : ""));
+                         (std::string(flow::flowMethodName(options.staticFlow)) + (consistency ? "+fb" : "") +
+                          (options.staticFlowsInHeadRegion ? "+head" : ""));
   EdgeFlowParams flowParams;
   flowParams.flow.backend.method = options.staticFlow;
   for (SolveEdge& edge : in.statics) {
@@ -119,6 +121,7 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
     edge.sourceR = head.linear().cast<double>();
     edge.sourceT = head.translation().cast<double>();
   }
+  if (!options.computeRelitFlows) return {};
   std::vector<Status> status(in.viewIndices.size());
   parallelFor(0, in.viewIndices.size(), [&](std::size_t k) {
     status[k] = [&]() -> Status {
@@ -153,12 +156,16 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
         }
         const bool synchronise = offset != 0.0 && std::size_t(edge.q) < in.temporal.size() + 1 && !in.temporal.empty();
         const int t = std::min(edge.q, int(in.temporal.size()) - 1);
-        IRA_TRY_ASSIGN(image::Image f, flow::computeFlow(source, frame, flowParams.flow));
+        const image::PixelRect region =
+            options.staticFlowsInHeadRegion
+                ? headRegion(in.mesh.artist, edge.sourceR, edge.sourceT, in.cameras[k], options.headRegion)
+                : image::PixelRect{0, 0, frame.width(), frame.height()};
+        IRA_TRY_ASSIGN(image::Image f, flow::computeFlowInRect(source, frame, flowParams.flow, region));
         if (synchronise) f = synchronizeFlow(f, in.temporal[std::size_t(t)].views[k].flow, offset);
         ev.confidence = flow::nccConfidence(source, frame, f, flowParams.confidence);
         if (consistency) {
           // Frame -> static, synchronised by the inverse rule (the frame's pixel moves first).
-          IRA_TRY_ASSIGN(image::Image back, flow::computeFlow(frame, source, flowParams.flow));
+          IRA_TRY_ASSIGN(image::Image back, flow::computeFlowInRect(frame, source, flowParams.flow, region));
           if (synchronise) back = synchronizeReverseFlow(back, in.temporal[std::size_t(t)].views[k].flow, offset);
           image::Image backConfidence = flow::nccConfidence(frame, source, back, flowParams.confidence);
           const flow::ConsistencyResult forward = flow::forwardBackwardConsistency(f, back);

@@ -19,6 +19,7 @@
 #include "ira/capture/capture_camera.h"
 #include "ira/capture/capture_folder.h"
 #include "ira/capture/flow_graph.h"
+#include "ira/capture/head_region.h"
 #include "ira/core/error.h"
 #include "ira/core/math.h"
 #include "ira/face/face_model.h"
@@ -132,6 +133,15 @@ struct SolveLoadOptions {
   // Cache folder <method> for kForward, <method>+fb otherwise.
   enum class StaticFlowDirections { kForward, kChecked, kBoth };
   StaticFlowDirections staticFlowDirections = StaticFlowDirections::kBoth;
+  // Relit static flows over the head only (seventh pass): in each view, over headRegion() of the
+  // artist face posed by the edge's source transform (head_region.h), the flow unknown and its
+  // confidence 0 outside. Both images are cropped to that box before the flow (flow_in_rect.h),
+  // so the flow's cost scales with the head's area, not the frame's. Cache folder suffix "+head".
+  bool staticFlowsInHeadRegion = true;
+  HeadRegionParams headRegion;
+  // false: the static edges are posed from relit.json (posedSource, sourceR, sourceT) but keep
+  // the graph's flows; for benches that compute the relit flows themselves.
+  bool computeRelitFlows = true;
 };
 
 // Reads <graphDir>/graph.json, the capture it names, the full-resolution flows under
