@@ -48,7 +48,7 @@ struct SolveOptions {
   std::string background = "auto";  // --background auto|on|off (SolveParams::background)
   std::string staticFlow = "dis-variational";  // --static-flow: method of the relit static flows
   std::string staticFlows = "both";  // --static-flows forward|checked|both (StaticFlowDirections)
-  bool fullFrameStaticFlows = false;  // --full-frame-static-flows: not only over the head region
+  bool headRegionStaticFlows = false;  // --head-region-static-flows: relit flows over the head only
 };
 
 nlohmann::json errorJson(const capture::TrackingError& e, double fps) {
@@ -76,7 +76,7 @@ Status runSolve(const SolveOptions& o) {
         .atField("--static-flow");
   }
   lo.staticFlow = *staticFlow;
-  lo.staticFlowsInHeadRegion = !o.fullFrameStaticFlows;
+  lo.staticFlowsInHeadRegion = o.headRegionStaticFlows;
   using Directions = capture::SolveLoadOptions::StaticFlowDirections;
   if (o.staticFlows == "forward") {
     lo.staticFlowDirections = Directions::kForward;
@@ -332,8 +332,8 @@ void addCaptureSolveCommand(CLI::App& capture) {
                   "Relit static flows: forward (inverted for E_corr^qp), checked (+ forward-backward consistency "
                   "on the confidence), both (checked, and the backward flow as f_qp)")
       ->capture_default_str();
-  cmd->add_flag("--full-frame-static-flows", s.fullFrameStaticFlows,
-                "Compute the relit static flows over the whole frame instead of each view's head region");
+  cmd->add_flag("--head-region-static-flows", s.headRegionStaticFlows,
+                "Compute the relit static flows over each view's head region only (faster, same accuracy with DIS)");
   cmd->add_option("--background", s.background,
                   "Background segmentation of the flows: auto (uncontrolled captures), on, off")->capture_default_str();
   cmd->callback([] {

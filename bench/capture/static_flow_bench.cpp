@@ -18,7 +18,7 @@
 // resized K times, then resized back and scaled by 1/K), fb=1 (the NCC confidence times the soft
 // forward-backward consistency of flow_consistency.h, the backward flow computed the same way),
 // head=1 (the flow over the view's head region only, head_region.h, as the solve computes them
-// by default since the seventh pass), e.g. "dis-variational;patch=8;stride=3".
+// with SolveLoadOptions::staticFlowsInHeadRegion), e.g. "dis-variational;patch=8;stride=3".
 // --edges N takes every k-th static edge so that about N are measured.
 // --images DIR writes, per measured edge, view and method, the endpoint error as a grey PNG
 // (white = 2 px or more, black = 0 or unknown) next to the relit static and the frame.

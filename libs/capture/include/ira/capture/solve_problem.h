@@ -136,8 +136,10 @@ struct SolveLoadOptions {
   // Relit static flows over the head only (seventh pass): in each view, over headRegion() of the
   // artist face posed by the edge's source transform (head_region.h), the flow unknown and its
   // confidence 0 outside. Both images are cropped to that box before the flow (flow_in_rect.h),
-  // so the flow's cost scales with the head's area, not the frame's. Cache folder suffix "+head".
-  bool staticFlowsInHeadRegion = true;
+  // so the flow's cost scales with the head's area, not the frame's (DIS: 0.03 instead of 0.06 s
+  // per flow at 640 x 360, the same error at the face vertices; Ira's flow: 0.94 s). Off by
+  // default: the full-length solves were measured with full-frame flows. Cache suffix "+head".
+  bool staticFlowsInHeadRegion = false;
   HeadRegionParams headRegion;
   // false: the static edges are posed from relit.json (posedSource, sourceR, sourceT) but keep
   // the graph's flows; for benches that compute the relit flows themselves.
