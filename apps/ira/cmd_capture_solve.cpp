@@ -49,6 +49,7 @@ struct SolveOptions {
   std::string staticFlow = "dis-variational";  // --static-flow: method of the relit static flows
   std::string staticFlows = "both";  // --static-flows forward|checked|both (StaticFlowDirections)
   bool headRegionStaticFlows = false;  // --head-region-static-flows: relit flows over the head only
+  std::string staticFlowConsistency;  // --static-flow-consistency REL,ABS (ConsistencyParams); empty = default
 };
 
 nlohmann::json errorJson(const capture::TrackingError& e, double fps) {
@@ -86,6 +87,24 @@ Status runSolve(const SolveOptions& o) {
     lo.staticFlowDirections = Directions::kBoth;
   } else {
     return Error::invalidInput("expected forward, checked or both, got '" + o.staticFlows + "'").atField("--static-flows");
+  }
+  if (!o.staticFlowConsistency.empty()) {
+    const std::string& text = o.staticFlowConsistency;
+    const auto comma = text.find(',');
+    const Error bad = Error::invalidInput("expected RELATIVE,ABSOLUTE (two numbers >= 0, e.g. 0.002,0.1), got '" + text + "'")
+                          .atField("--static-flow-consistency");
+    if (comma == std::string::npos) return bad;
+    try {
+      std::size_t used = 0;
+      lo.staticFlowConsistency.relative = std::stof(text.substr(0, comma), &used);
+      if (used != comma) return bad;
+      const std::string second = text.substr(comma + 1);
+      lo.staticFlowConsistency.absolute = std::stof(second, &used);
+      if (used != second.size()) return bad;
+    } catch (const std::exception&) {
+      return bad;
+    }
+    if (!(lo.staticFlowConsistency.relative >= 0) || !(lo.staticFlowConsistency.absolute > 0)) return bad;
   }
   capture::SolveParams::Background background = capture::SolveParams::Background::kAuto;
   if (o.background == "on") {
@@ -334,6 +353,9 @@ void addCaptureSolveCommand(CLI::App& capture) {
       ->capture_default_str();
   cmd->add_flag("--head-region-static-flows", s.headRegionStaticFlows,
                 "Compute the relit static flows over each view's head region only (faster, same accuracy with DIS)");
+  cmd->add_option("--static-flow-consistency", s.staticFlowConsistency,
+                  "Forward-backward thresholds of checked/both static flows, RELATIVE,ABSOLUTE: consistent when "
+                  "|w + w'|^2 < RELATIVE (|w|^2 + |w'|^2) + ABSOLUTE px^2 (default 0.01,0.5, Sundaram et al.)");
   cmd->add_option("--background", s.background,
                   "Background segmentation of the flows: auto (uncontrolled captures), on, off")->capture_default_str();
   cmd->callback([] {

@@ -18,7 +18,12 @@
 // resized K times, then resized back and scaled by 1/K), fb=1 (the NCC confidence times the soft
 // forward-backward consistency of flow_consistency.h, the backward flow computed the same way),
 // head=1 (the flow over the view's head region only, head_region.h, as the solve computes them
-// with SolveLoadOptions::staticFlowsInHeadRegion), e.g. "dis-variational;patch=8;stride=3".
+// with SolveLoadOptions::staticFlowsInHeadRegion), fbrel= / fbabs= (the forward-backward
+// thresholds, flow_consistency.h ConsistencyParams), nccr= / nccs= / ncce= (the NCC window radius,
+// smoothing sigma and epsilon, flow_confidence.h), pow=P (the confidence raised to P), e.g.
+// "dis-variational;patch=8;stride=3". The face-vertex columns also give the confidence's
+// effective sample share (Kish: (sum w)^2 / (n sum w^2)), which a confidence that lowers the
+// weighted error only by weighing a few vertices drives down.
 // --edges N takes every k-th static edge so that about N are measured.
 // --images DIR writes, per measured edge, view and method, the endpoint error as a grey PNG
 // (white = 2 px or more, black = 0 or unknown) next to the relit static and the frame.
@@ -61,11 +66,14 @@ int fail(const Error& e) {
 }
 
 struct Accuracy {
-  double sum = 0, weightedSum = 0, weight = 0, over1 = 0, count = 0, seconds = 0;
+  double sum = 0, weightedSum = 0, weight = 0, weightSquared = 0, over1 = 0, count = 0, seconds = 0;
   void add(const Accuracy& o) {
     sum += o.sum, weightedSum += o.weightedSum, weight += o.weight, over1 += o.over1, count += o.count;
-    seconds += o.seconds;
+    weightSquared += o.weightSquared, seconds += o.seconds;
   }
+  // Kish's effective sample share (sum w)^2 / (n sum w^2): 1 when every sample weighs alike, small
+  // when a few carry the weight (a confidence that "wins" the weighted error by dropping samples).
+  double effectiveShare() const { return weightSquared > 0 ? weight * weight / (count * weightSquared) : 0.0; }
   double epe() const { return count > 0 ? sum / count : 0.0; }
   double weightedEpe() const { return weight > 0 ? weightedSum / weight : 0.0; }
   double over1Share() const { return count > 0 ? over1 / count : 0.0; }
@@ -110,7 +118,7 @@ Accuracy measureAtVertices(const image::Image& flow, const image::Image& confide
     const double e = (bilinear(flow, from[i].x(), from[i].y()) - d).norm();
     const double w = bilinear(confidence, from[i].x(), from[i].y()).x();
     a.sum += e, a.count += 1, a.over1 += e > 1.0 ? 1.0 : 0.0;
-    a.weightedSum += w * e, a.weight += w;
+    a.weightedSum += w * e, a.weight += w, a.weightSquared += w * w;
   }
   return a;
 }
@@ -122,6 +130,9 @@ struct MethodSpec {
   int upsample = 1;
   bool forwardBackward = false;  // fb=1: confidence times the soft forward-backward consistency
   bool headRegion = false;       // head=1: over the view's head region only (head_region.h)
+  flow::ConfidenceParams confidence;    // nccr=, nccs=, ncce=: NCC radius, smoothing sigma, epsilon
+  flow::ConsistencyParams consistency;  // fbrel=, fbabs=: the forward-backward thresholds
+  double power = 1.0;                   // pow=: the confidence raised to this power
 };
 
 Expected<MethodSpec> parseMethod(const std::string& text) {
@@ -153,6 +164,12 @@ Expected<MethodSpec> parseMethod(const std::string& text) {
     else if (key == "up") spec.upsample = std::max(1, int(v));
     else if (key == "fb") spec.forwardBackward = v != 0;
     else if (key == "head") spec.headRegion = v != 0;
+    else if (key == "nccr") spec.confidence.radius = std::max(1, int(v));
+    else if (key == "nccs") spec.confidence.sigma = float(v);
+    else if (key == "ncce") spec.confidence.epsilon = float(v);
+    else if (key == "fbrel") spec.consistency.relative = float(v);
+    else if (key == "fbabs") spec.consistency.absolute = float(v);
+    else if (key == "pow") spec.power = v;
     else return Error::invalidInput("unknown setting '" + key + "'").atField(text);
   }
   return spec;
@@ -247,7 +264,6 @@ int main(int argc, char** argv) {
   auto relit = loadRelitStatics(input->capture.folder / "static_relit" / "relit.json");
   if (!relit) return fail(relit.error());
   const PartMesh drawn = extractParts(*model, syntheticCaptureParts());
-  const flow::ConfidenceParams confidenceParams;
 
   std::vector<std::string> methodNames;
   {
@@ -311,13 +327,20 @@ int main(int argc, char** argv) {
           auto f = runMethod(*spec, *source, *dynamic, region);
           if (!f) return fail(f.error());
           const double seconds = timer.seconds();
-          image::Image confidence = flow::nccConfidence(*source, *dynamic, *f, confidenceParams);
+          image::Image confidence = flow::nccConfidence(*source, *dynamic, *f, spec->confidence);
           if (spec->forwardBackward) {
             auto back = runMethod(*spec, *dynamic, *source, region);
             if (!back) return fail(back.error());
-            const flow::ConsistencyResult fb = flow::forwardBackwardConsistency(*f, *back);
+            const flow::ConsistencyResult fb = flow::forwardBackwardConsistency(*f, *back, spec->consistency);
             for (int y = 0; y < confidence.height(); ++y) {
               for (int x = 0; x < confidence.width(); ++x) confidence.at(x, y) *= fb.soft.at(x, y);
+            }
+          }
+          if (spec->power != 1.0) {
+            for (int y = 0; y < confidence.height(); ++y) {
+              for (int x = 0; x < confidence.width(); ++x) {
+                confidence.at(x, y) = float(std::pow(double(confidence.at(x, y)), spec->power));
+              }
             }
           }
           acc = measure(*f, confidence, truthFlow);
@@ -341,17 +364,20 @@ int main(int argc, char** argv) {
     report["edges"].push_back(je);
   }
   std::printf("\n                  all pixels with a true flow        face vertices (solve's samples)\n");
-  std::printf("method            EPE (px)  weighted  > 1 px     EPE (px)  weighted  > 1 px   s per flow\n");
+  std::printf("method            EPE (px)  weighted  > 1 px     EPE (px)  weighted  > 1 px  eff. share  s per flow\n");
   for (std::size_t m = 0; m < methodNames.size(); ++m) {
     const Accuracy& t = totals[m];
     const Accuracy& v = vertexTotals[m];
     const double flows = double(report["edges"].size() * input->cameras.size());
-    std::printf("%-16s  %8.3f  %8.3f  %5.1f%%     %8.3f  %8.3f  %5.1f%%   %10.2f\n", methodNames[m].c_str(), t.epe(),
-                t.weightedEpe(), 100.0 * t.over1Share(), v.epe(), v.weightedEpe(), 100.0 * v.over1Share(), t.seconds / flows);
+    std::printf("%-16s  %8.3f  %8.3f  %5.1f%%     %8.3f  %8.3f  %5.1f%%  %10.3f  %10.2f\n", methodNames[m].c_str(), t.epe(),
+                t.weightedEpe(), 100.0 * t.over1Share(), v.epe(), v.weightedEpe(), 100.0 * v.over1Share(),
+                v.effectiveShare(), t.seconds / flows);
     report["totals"][methodNames[m]] = {{"epe_px", t.epe()}, {"weighted_epe_px", t.weightedEpe()},
                                         {"over_1px", t.over1Share()}, {"face_vertex_epe_px", v.epe()},
                                         {"face_vertex_weighted_epe_px", v.weightedEpe()},
-                                        {"face_vertex_over_1px", v.over1Share()}, {"seconds_per_flow", t.seconds / flows}};
+                                        {"face_vertex_over_1px", v.over1Share()},
+                                        {"face_vertex_effective_share", v.effectiveShare()},
+                                        {"seconds_per_flow", t.seconds / flows}};
   }
   std::ofstream(out) << report.dump(2) << "\n";
   std::printf("wrote %s\n", out.string().c_str());

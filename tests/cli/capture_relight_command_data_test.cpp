@@ -4,13 +4,14 @@
 // rest (same scene, same renderer), while the truth-posed one does not; the scene check warns for
 // another lighting; with --graph only the statics the graph's edges use are drawn (relit.json
 // rendered_pairs), enough for `ira capture solve` (both static flow directions cached), which
-// names a pair missing from them; a bad transforms.json and a non-synthetic capture
+// names a pair missing from them; other forward-backward thresholds reuse the cached flows; a bad transforms.json and a non-synthetic capture
 // are errors that name the field.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -151,6 +152,47 @@ TEST(CaptureRelightCommand, PosesFromTruthOrTransformsAndErrors) {
   }
   EXPECT_EQ(forward, int(graphJson["static_edges"].size())) << "one forward flow per static edge (view 1)";
   EXPECT_EQ(backward, forward);
+
+  // Other forward-backward thresholds (--static-flow-consistency) reuse the cached flows and write
+  // their own confidences, which the tighter thresholds make no larger anywhere (same NCC, smaller
+  // soft consistency) and smaller somewhere.
+  fs::path relitFlows;
+  std::map<fs::path, fs::file_time_type> flowTimes;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "graph" / "flows" / "relit")) {
+    if (entry.path().extension() != ".flo") continue;
+    flowTimes[entry.path()] = fs::last_write_time(entry.path());
+    relitFlows = entry.path().parent_path();
+  }
+  ASSERT_FALSE(relitFlows.empty());
+  test::CommandResult tight = test::runIra("capture solve " + q + "graph' --out " + q + "solve_tight' --views 1 --no-gltf "
+                                           "--outer 1 --tween-outer 1 --static-flow-consistency 0.002,0.1");
+  ASSERT_EQ(tight.exitCode, 0) << tight.output;
+  for (const auto& [file, time] : flowTimes) EXPECT_EQ(fs::last_write_time(file), time) << file << " was recomputed";
+  int tightFiles = 0, lowered = 0, raised = 0;
+  for (const auto& entry : fs::directory_iterator(relitFlows)) {
+    const std::string name = entry.path().filename().string();
+    const std::string tag = "_conf_fb0.002_0.1.exr";
+    if (name.size() <= tag.size() || name.substr(name.size() - tag.size()) != tag) continue;
+    ++tightFiles;
+    auto tighter = image::loadImage(entry.path());
+    auto loose = image::loadImage(relitFlows / (name.substr(0, name.size() - tag.size()) + "_conf.exr"));
+    ASSERT_TRUE(tighter && loose) << name;
+    ASSERT_EQ(tighter->width(), loose->width());
+    for (int y = 0; y < loose->height(); ++y) {
+      for (int x = 0; x < loose->width(); ++x) {
+        lowered += tighter->at(x, y, 0) < loose->at(x, y, 0) - 1e-4f ? 1 : 0;
+        raised += tighter->at(x, y, 0) > loose->at(x, y, 0) + 1e-4f ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(tightFiles, 2 * forward) << "a forward and a backward confidence per static edge";
+  EXPECT_GT(lowered, 0);
+  EXPECT_EQ(raised, 0);
+  test::CommandResult badConsistency =
+      test::runIra("capture solve " + q + "graph' --out " + q + "solve_bad' --views 1 --static-flow-consistency 0.01");
+  EXPECT_NE(badConsistency.exitCode, 0);
+  EXPECT_NE(badConsistency.output.find("--static-flow-consistency"), std::string::npos) << badConsistency.output;
+
   nlohmann::json pruned = relitEdges;
   pruned["rendered_pairs"].erase(0);
   ASSERT_TRUE(writeTextAtomic(dir / "cap" / "static_relit" / "relit.json", pruned.dump(1)));

@@ -99,6 +99,16 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
   const fs::path cache = cacheRoot / relit.contentHash /
                          (std::string(flow::flowMethodName(options.staticFlow)) + (consistency ? "+fb" : "") +
                           (options.staticFlowsInHeadRegion ? "+head" : ""));
+  // Confidence files of other consistency thresholds than Sundaram et al.'s are named apart.
+  const flow::ConsistencyParams defaultConsistency;
+  std::string confidenceTag;
+  if (consistency && (options.staticFlowConsistency.relative != defaultConsistency.relative ||
+                      options.staticFlowConsistency.absolute != defaultConsistency.absolute)) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "_fb%g_%g", double(options.staticFlowConsistency.relative),
+                  double(options.staticFlowConsistency.absolute));
+    confidenceTag = buffer;
+  }
   EdgeFlowParams flowParams;
   flowParams.flow.backend.method = options.staticFlow;
   for (SolveEdge& edge : in.statics) {
@@ -138,54 +148,63 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
       IRA_TRY_ASSIGN(CaptureFrames video, CaptureFrames::open(in.capture, view));
       for (SolveEdge& edge : in.statics) {
         const std::string stem = "static_" + in.graph.poseNames[std::size_t(edge.p)] + "_" + frameName(edge.q);
-        const fs::path file = dir / (stem + ".flo"), confFile = dir / (stem + "_conf.exr");
-        const fs::path backFile = dir / (stem + "_back.flo"), backConfFile = dir / (stem + "_back_conf.exr");
+        const fs::path file = dir / (stem + ".flo"), confFile = dir / (stem + "_conf" + confidenceTag + ".exr");
+        const fs::path backFile = dir / (stem + "_back.flo"), backConfFile = dir / (stem + "_back_conf" + confidenceTag + ".exr");
         SolveEdgeView& ev = edge.views[k];
         IRA_TRY_ASSIGN(const image::Image frame, video.frame(edge.q));
         IRA_TRY_ASSIGN(const image::Image source, image::loadImage(relit.image(edge.p, view, edge.q)));
-        const bool cached = fs::exists(file, ec) && fs::exists(confFile, ec) &&
-                            (!consistency || (fs::exists(backFile, ec) && fs::exists(backConfFile, ec)));
-        if (cached) {
-          IRA_TRY_ASSIGN(ev.flow, flow::readFlo(file));
+        // Flows and confidences are cached apart: other consistency thresholds reuse the flows.
+        const bool flowsCached = fs::exists(file, ec) && (!consistency || fs::exists(backFile, ec));
+        image::Image f, back;
+        if (flowsCached) {
+          IRA_TRY_ASSIGN(f, flow::readFlo(file));
+          if (consistency) {
+            IRA_TRY_ASSIGN(back, flow::readFlo(backFile));
+          }
+        } else {
+          const bool synchronise = offset != 0.0 && std::size_t(edge.q) < in.temporal.size() + 1 && !in.temporal.empty();
+          const int t = std::min(edge.q, int(in.temporal.size()) - 1);
+          auto computeOne = [&](const image::Image& a, const image::Image& b) -> Expected<image::Image> {
+            if (!options.staticFlowsInHeadRegion) return flow::computeFlow(a, b, flowParams.flow);
+            const image::PixelRect region =
+                headRegion(in.mesh.artist, edge.sourceR, edge.sourceT, in.cameras[k], options.headRegion);
+            return flow::computeFlowInRect(a, b, flowParams.flow, region);
+          };
+          IRA_TRY_ASSIGN(f, computeOne(source, frame));
+          if (synchronise) f = synchronizeFlow(f, in.temporal[std::size_t(t)].views[k].flow, offset);
+          if (consistency) {
+            // Frame -> static, synchronised by the inverse rule (the frame's pixel moves first).
+            IRA_TRY_ASSIGN(back, computeOne(frame, source));
+            if (synchronise) back = synchronizeReverseFlow(back, in.temporal[std::size_t(t)].views[k].flow, offset);
+            IRA_TRY(flow::writeFlo(backFile, back));
+          }
+          IRA_TRY(flow::writeFlo(file, f));
+        }
+        const bool confidenceCached = fs::exists(confFile, ec) && (!consistency || fs::exists(backConfFile, ec));
+        if (confidenceCached) {
           IRA_TRY_ASSIGN(ev.confidence, loadConfidence(confFile));
           if (bothWays) {
-            IRA_TRY_ASSIGN(ev.reverseFlow, flow::readFlo(backFile));
             IRA_TRY_ASSIGN(ev.reverseConfidence, loadConfidence(backConfFile));
           }
-          continue;
-        }
-        const bool synchronise = offset != 0.0 && std::size_t(edge.q) < in.temporal.size() + 1 && !in.temporal.empty();
-        const int t = std::min(edge.q, int(in.temporal.size()) - 1);
-        const image::PixelRect region =
-            options.staticFlowsInHeadRegion
-                ? headRegion(in.mesh.artist, edge.sourceR, edge.sourceT, in.cameras[k], options.headRegion)
-                : image::PixelRect{0, 0, frame.width(), frame.height()};
-        IRA_TRY_ASSIGN(image::Image f, flow::computeFlowInRect(source, frame, flowParams.flow, region));
-        if (synchronise) f = synchronizeFlow(f, in.temporal[std::size_t(t)].views[k].flow, offset);
-        ev.confidence = flow::nccConfidence(source, frame, f, flowParams.confidence);
-        if (consistency) {
-          // Frame -> static, synchronised by the inverse rule (the frame's pixel moves first).
-          IRA_TRY_ASSIGN(image::Image back, flow::computeFlowInRect(frame, source, flowParams.flow, region));
-          if (synchronise) back = synchronizeReverseFlow(back, in.temporal[std::size_t(t)].views[k].flow, offset);
-          image::Image backConfidence = flow::nccConfidence(frame, source, back, flowParams.confidence);
-          const flow::ConsistencyResult forward = flow::forwardBackwardConsistency(f, back);
-          const flow::ConsistencyResult backward = flow::forwardBackwardConsistency(back, f);
-          for (int y = 0; y < ev.confidence.height(); ++y) {
-            for (int x = 0; x < ev.confidence.width(); ++x) {
-              ev.confidence.at(x, y) *= forward.soft.at(x, y);
-              backConfidence.at(x, y) *= backward.soft.at(x, y);
+        } else {
+          ev.confidence = flow::nccConfidence(source, frame, f, flowParams.confidence);
+          if (consistency) {
+            image::Image backConfidence = flow::nccConfidence(frame, source, back, flowParams.confidence);
+            const flow::ConsistencyResult forward = flow::forwardBackwardConsistency(f, back, options.staticFlowConsistency);
+            const flow::ConsistencyResult backward = flow::forwardBackwardConsistency(back, f, options.staticFlowConsistency);
+            for (int y = 0; y < ev.confidence.height(); ++y) {
+              for (int x = 0; x < ev.confidence.width(); ++x) ev.confidence.at(x, y) *= forward.soft.at(x, y);
             }
+            for (int y = 0; y < backConfidence.height(); ++y) {
+              for (int x = 0; x < backConfidence.width(); ++x) backConfidence.at(x, y) *= backward.soft.at(x, y);
+            }
+            IRA_TRY(image::saveImage(backConfFile, backConfidence));
+            if (bothWays) ev.reverseConfidence = std::move(backConfidence);
           }
-          IRA_TRY(flow::writeFlo(backFile, back));
-          IRA_TRY(image::saveImage(backConfFile, backConfidence));
-          if (bothWays) {
-            ev.reverseFlow = std::move(back);
-            ev.reverseConfidence = std::move(backConfidence);
-          }
+          IRA_TRY(image::saveImage(confFile, ev.confidence));
         }
         ev.flow = std::move(f);
-        IRA_TRY(flow::writeFlo(file, ev.flow));
-        IRA_TRY(image::saveImage(confFile, ev.confidence));
+        if (bothWays) ev.reverseFlow = std::move(back);
       }
       return {};
     }();

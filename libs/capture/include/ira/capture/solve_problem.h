@@ -23,6 +23,7 @@
 #include "ira/core/error.h"
 #include "ira/core/math.h"
 #include "ira/face/face_model.h"
+#include "ira/flow/flow_consistency.h"
 #include "ira/flow/flow_method.h"
 #include "ira/image/image.h"
 
@@ -133,6 +134,11 @@ struct SolveLoadOptions {
   // Cache folder <method> for kForward, <method>+fb otherwise.
   enum class StaticFlowDirections { kForward, kChecked, kBoth };
   StaticFlowDirections staticFlowDirections = StaticFlowDirections::kBoth;
+  // The forward-backward thresholds of kChecked / kBoth (pixels², flow_consistency.h). The flows
+  // and their confidences are cached in separate files (<stem>.flo, <stem>_conf[_fb<rel>_<abs>].exr,
+  // the suffix only for thresholds other than Sundaram et al.'s), so other thresholds recompute
+  // only the confidences.
+  flow::ConsistencyParams staticFlowConsistency;
   // Relit static flows over the head only (seventh pass): in each view, over headRegion() of the
   // artist face posed by the edge's source transform (head_region.h), the flow unknown and its
   // confidence 0 outside. Both images are cropped to that box before the flow (flow_in_rect.h),
