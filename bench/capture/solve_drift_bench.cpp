@@ -233,9 +233,16 @@ int main(int argc, char** argv) {
     truthFrames.push_back(std::move(*t));
   }
   nlohmann::json report;
-  std::stringstream ss(runs);
-  for (std::string run; std::getline(ss, run, ',');) {
-    SolveInput input = *input0;
+  std::vector<std::string> runNames;
+  {
+    std::stringstream ss(runs);
+    for (std::string run; std::getline(ss, run, ',');) runNames.push_back(run);
+  }
+  for (std::size_t r = 0; r < runNames.size(); ++r) {
+    const std::string& run = runNames[r];
+    // The last run takes the loaded input instead of a copy: at 640 x 360 with 6 views and a
+    // dense graph the flows alone are ~13 GB, and two copies do not fit in 24 GB.
+    SolveInput input = r + 1 == runNames.size() ? std::move(*input0) : *input0;
     if (run == "truestatic" || run == "truetemporal" || run == "trueall") {
       if (Status st = bench::useTrueFlows(input, *model, *truth, run != "truestatic", run != "truetemporal"); !st) return fail(st.error());
     }
