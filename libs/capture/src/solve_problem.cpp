@@ -151,14 +151,21 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
         const fs::path file = dir / (stem + ".flo"), confFile = dir / (stem + "_conf" + confidenceTag + ".exr");
         const fs::path backFile = dir / (stem + "_back.flo"), backConfFile = dir / (stem + "_back_conf" + confidenceTag + ".exr");
         SolveEdgeView& ev = edge.views[k];
-        IRA_TRY_ASSIGN(const image::Image frame, video.frame(edge.q));
-        IRA_TRY_ASSIGN(const image::Image source, image::loadImage(relit.image(edge.p, view, edge.q)));
         // Flows and confidences are cached apart: other consistency thresholds reuse the flows.
+        // The images are read only when a flow or a confidence has to be computed.
         const bool flowsCached = fs::exists(file, ec) && (!consistency || fs::exists(backFile, ec));
+        // A confidence is only reused with the flow it was computed from.
+        const bool confidenceCached =
+            flowsCached && fs::exists(confFile, ec) && (!consistency || fs::exists(backConfFile, ec));
+        image::Image frame, source;
+        if (!flowsCached || !confidenceCached) {
+          IRA_TRY_ASSIGN(frame, video.frame(edge.q));
+          IRA_TRY_ASSIGN(source, image::loadImage(relit.image(edge.p, view, edge.q)));
+        }
         image::Image f, back;
         if (flowsCached) {
           IRA_TRY_ASSIGN(f, flow::readFlo(file));
-          if (consistency) {
+          if (bothWays || (consistency && !confidenceCached)) {
             IRA_TRY_ASSIGN(back, flow::readFlo(backFile));
           }
         } else {
@@ -180,7 +187,6 @@ Status useRelitStatics(SolveInput& in, const fs::path& graphDir, const SolveLoad
           }
           IRA_TRY(flow::writeFlo(file, f));
         }
-        const bool confidenceCached = fs::exists(confFile, ec) && (!consistency || fs::exists(backConfFile, ec));
         if (confidenceCached) {
           IRA_TRY_ASSIGN(ev.confidence, loadConfidence(confFile));
           if (bothWays) {
